@@ -978,6 +978,12 @@ static bool complete_sampler(const struct hgl_texture *t, int dims, struct hgl_s
         sm->border_color[k] = expanded[lb->base][k];
     sm->min_lod = t->min_lod;
     sm->max_lod = t->max_lod;
+    sm->pot_repeat = dims == 2 && sm->wrap_s == HGL_WRAP_REPEAT && sm->wrap_t == HGL_WRAP_REPEAT;
+    for (int i = b; i <= q; i++) {
+        const struct hgl_teximage *im = &sm->level[i];
+        if (im->border || (im->width & (im->width - 1)) || (im->height & (im->height - 1)))
+            sm->pot_repeat = false;
+    }
     return true;
 }
 

@@ -63,6 +63,9 @@ struct hgl_sampler {
     enum hgl_wrap wrap_s, wrap_t;
     double border_color[4];
     double min_lod, max_lod;
+    bool pot_repeat;            /* 2D, GL_REPEAT both ways, and every level from
+                                   base_level to max_level without a border
+                                   and with power-of-two sides */
 };
 
 /* lambda' of spec 3.8.7 from the scale factor rho, clamped to the LOD range. */

@@ -7,6 +7,7 @@
  * (simd.c).  On other CPUs this file is empty.
  */
 #include "kern_ref.h"
+#include "kern_ftex.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -263,7 +264,186 @@ AVX2 static void trilinear_avx2(const struct hgl_teximage *a, const struct hgl_t
                                         _mm256_mul_pd(_mm256_set1_pd(f), B)));
 }
 
+
+/* --- the single-precision texture stage (kern_ftex.h), eight pixels at once */
+
+AVX2 static inline __m256 sel_ps(__m256 m, __m256 a, __m256 b) /* m ? a : b */
+{
+    return _mm256_blendv_ps(b, a, m);
+}
+
+/* hgl_ftex_log2, lane by lane. */
+AVX2 static inline __m256 ftex_log2_avx2(__m256 m)
+{
+    const __m256i b = _mm256_castps_si256(m);
+    __m256i e = _mm256_sub_epi32(_mm256_and_si256(_mm256_srli_epi32(b, 23), _mm256_set1_epi32(0xff)),
+                                 _mm256_set1_epi32(127));
+    __m256 x = _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(b, _mm256_set1_epi32(0x7fffff)),
+                                                   _mm256_set1_epi32(0x3f800000)));
+    const __m256 big = _mm256_cmp_ps(x, _mm256_set1_ps(HGL_FTEX_SQRT2), _CMP_GT_OQ);
+    x = sel_ps(big, _mm256_mul_ps(x, _mm256_set1_ps(0.5f)), x);
+    e = _mm256_sub_epi32(e, _mm256_castps_si256(big)); /* + 1 where big (-1 lanes) */
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 z = _mm256_div_ps(_mm256_sub_ps(x, one), _mm256_add_ps(x, one));
+    const __m256 z2 = _mm256_mul_ps(z, z);
+    __m256 p = _mm256_add_ps(_mm256_set1_ps(HGL_FTEX_L5), _mm256_mul_ps(z2, _mm256_set1_ps(HGL_FTEX_L7)));
+    p = _mm256_add_ps(_mm256_set1_ps(HGL_FTEX_L3), _mm256_mul_ps(z2, p));
+    p = _mm256_add_ps(_mm256_set1_ps(HGL_FTEX_L1), _mm256_mul_ps(z2, p));
+    __m256 l = _mm256_add_ps(_mm256_cvtepi32_ps(e), _mm256_mul_ps(z, p));
+    const __m256 inf = _mm256_set1_ps(INFINITY), ninf = _mm256_set1_ps(-INFINITY);
+    const __m256 nan = _mm256_cmp_ps(m, m, _CMP_UNORD_Q);
+    l = sel_ps(_mm256_cmp_ps(m, _mm256_set1_ps(FLT_MIN), _CMP_GE_OQ), l, sel_ps(nan, inf, ninf));
+    return sel_ps(_mm256_cmp_ps(m, inf, _CMP_EQ_OQ), inf, l);
+}
+
+/* hgl_ftex_sample for eight (s, t) in one level. */
+AVX2 static inline void ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s,
+                                         __m256 t, __m256 out[4])
+{
+    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
+    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
+    const int *tx = (const int *)(const void *)im->texels;
+    const __m256i m8 = _mm256_set1_epi32(0xff);
+    if (!lin) {
+        const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
+        const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
+        const __m256i g = _mm256_i32gather_epi32(tx, _mm256_add_epi32(_mm256_sll_epi32(y, shift), x), 4);
+        for (int k = 0; k < 4; k++)
+            out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
+        return;
+    }
+    const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
+    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
+    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
+    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
+    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
+    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
+    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
+    const __m256i y0 = _mm256_sll_epi32(_mm256_and_si256(j0, mh), shift);
+    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
+    const __m256i g00 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x0), 4);
+    const __m256i g10 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x1), 4);
+    const __m256i g01 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x0), 4);
+    const __m256i g11 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x1), 4);
+    const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
+    const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
+    const __m256 w01 = _mm256_mul_ps(nal, be), w11 = _mm256_mul_ps(al, be);
+    for (int k = 0; k < 4; k++) {
+        const __m256 t00 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g00, 8 * k), m8));
+        const __m256 t10 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g10, 8 * k), m8));
+        const __m256 t01 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g01, 8 * k), m8));
+        const __m256 t11 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g11, 8 * k), m8));
+        out[k] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w00, t00), _mm256_mul_ps(w10, t10)),
+                                             _mm256_mul_ps(w01, t01)),
+                               _mm256_mul_ps(w11, t11));
+    }
+}
+
+AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov,
+                           uint8_t *rgba)
+{
+    struct hgl_ftex_chunk c;
+    hgl_ftex_setup(f, x0, &c);
+    const struct hgl_sampler *sm = f->sm;
+    const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m256 S0 = _mm256_set1_ps(c.S0), S1 = _mm256_set1_ps(c.S1), T0 = _mm256_set1_ps(c.T0),
+                 T1 = _mm256_set1_ps(c.T1), Q0 = _mm256_set1_ps(c.Q0), Q1 = _mm256_set1_ps(c.Q1);
+    const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h), one = _mm256_set1_ps(1.0f);
+    for (int i = 0; i < n; i += 8) {
+        uint8_t cv[8] = {0};
+        memcpy(cv, cov + i, (size_t)(n - i < 8 ? n - i : 8));
+        uint64_t c8;
+        memcpy(&c8, cv, 8);
+        if (!c8)
+            continue;
+        const __m256i act = _mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)cv)),
+                                               _mm256_setzero_si256());
+        const __m256 fi = _mm256_add_ps(_mm256_set1_ps((float)i), lanes);
+        /* hgl_ftex_coords */
+        const __m256 sp = _mm256_add_ps(_mm256_set1_ps(c.sp), _mm256_mul_ps(S0, fi));
+        const __m256 tp = _mm256_add_ps(_mm256_set1_ps(c.tp), _mm256_mul_ps(T0, fi));
+        const __m256 qp = _mm256_add_ps(_mm256_set1_ps(c.qp), _mm256_mul_ps(Q0, fi));
+        const __m256 iq = _mm256_div_ps(one, qp);
+        const __m256 ss = _mm256_mul_ps(sp, iq), tt = _mm256_mul_ps(tp, iq);
+        const __m256 ux = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S0, _mm256_mul_ps(ss, Q0)), iq), W);
+        const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S1, _mm256_mul_ps(ss, Q1)), iq), W);
+        const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T0, _mm256_mul_ps(tt, Q0)), iq), H);
+        const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T1, _mm256_mul_ps(tt, Q1)), iq), H);
+        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+        __m256 l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+        l = _mm256_max_ps(l, _mm256_set1_ps(c.lmin));
+        l = _mm256_min_ps(l, _mm256_set1_ps(c.lmax));
+        /* the levels, lane by lane; one vector when the lanes agree */
+        float lam[8];
+        _mm256_storeu_ps(lam, l);
+        struct hgl_ftex_levels lv[8];
+        bool same = true;
+        int first = -1;
+        for (int j = 0; j < 8; j++) {
+            if (!cv[j])
+                continue;
+            lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
+            if (first < 0)
+                first = j;
+            else if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb || lv[j].lin != lv[first].lin)
+                same = false;
+        }
+        if (!same) {
+            for (int j = 0; j < 8; j++)
+                if (cv[j])
+                    hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+            continue;
+        }
+        const struct hgl_ftex_levels L = lv[first];
+        __m256 T[4];
+        ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, T);
+        if (L.la != L.lb) {
+            float fr[8] = {0};
+            for (int j = 0; j < 8; j++)
+                if (cv[j])
+                    fr[j] = lv[j].f;
+            const __m256 fv = _mm256_loadu_ps(fr), nf = _mm256_sub_ps(one, fv);
+            __m256 U[4];
+            ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, U);
+            for (int k = 0; k < 4; k++)
+                T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fv, U[k]));
+        }
+        /* hgl_ftex_finish */
+        __m256 l1 = _mm256_setzero_ps(), l2 = l1;
+        if (f->smooth) {
+            const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c.e[0]), _mm256_mul_ps(_mm256_set1_ps(c.a[0]), fi));
+            const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c.e[1]), _mm256_mul_ps(_mm256_set1_ps(c.a[1]), fi));
+            const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c.e[2]), _mm256_mul_ps(_mm256_set1_ps(c.a[2]), fi));
+            const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
+            l1 = _mm256_mul_ps(E1, inv);
+            l2 = _mm256_mul_ps(E2, inv);
+        }
+        __m256i ch[4];
+        for (int k = 0; k < 4; k++) {
+            __m256 y = T[k];
+            if (!f->replace) {
+                __m256 cf = _mm256_set1_ps(f->c0[k]);
+                if (f->smooth)
+                    cf = _mm256_add_ps(_mm256_add_ps(cf, _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
+                                       _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
+                y = _mm256_mul_ps(cf, y);
+            }
+            y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
+            y = _mm256_max_ps(y, _mm256_setzero_ps());
+            y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
+            ch[k] = _mm256_cvttps_epi32(y);
+        }
+        const __m256i px = _mm256_or_si256(
+            _mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
+            _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+        _mm256_maskstore_epi32((int *)(void *)(rgba + 4 * i), act, px);
+    }
+}
+
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
                                              color_avx2,  zrange_avx2, bilinear_avx2,
-                                             trilinear_avx2};
+                                             trilinear_avx2, ftex_avx2};
 #endif

@@ -3,6 +3,7 @@
  * reference, on every CPU.
  */
 #include "kern_ref.h"
+#include "kern_ftex.h"
 
 static unsigned cov_c(const struct hgl_cov_args *c, int x0, int n, uint8_t *cov)
 {
@@ -47,5 +48,14 @@ void hgl_trilinear_c(const struct hgl_teximage *a, const struct hgl_teximage *b,
     hgl_ref_trilinear(a, b, s, t, f, out);
 }
 
-const struct hgl_kernels hgl_kernels_c = {"c",      cov_c,          depth_c,        color_c,
-                                          zrange_c, hgl_bilinear_c, hgl_trilinear_c};
+void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba)
+{
+    struct hgl_ftex_chunk c;
+    hgl_ftex_setup(f, x0, &c);
+    for (int i = 0; i < n; i++)
+        if (cov[i])
+            hgl_ftex_pixel(f, &c, i, rgba + 4 * i);
+}
+
+const struct hgl_kernels hgl_kernels_c = {"c",      cov_c,          depth_c,         color_c,
+                                          zrange_c, hgl_bilinear_c, hgl_trilinear_c, hgl_ftex_c};

@@ -4,6 +4,7 @@
  * SSE2 is part of every x86-64 CPU; on other CPUs this file is empty.
  */
 #include "kern_ref.h"
+#include "kern_ftex.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <emmintrin.h>
@@ -186,7 +187,208 @@ HGL_SSE2_ATTR static void zrange_sse2(const uint32_t *z, int n, uint32_t *lo, ui
     *hi = h;
 }
 
+
+/* --- the single-precision texture stage (kern_ftex.h), four pixels at once */
+
+HGL_SSE2_ATTR static inline __m128 sel_ps(__m128 m, __m128 a, __m128 b) /* m ? a : b */
+{
+    return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+
+/* floorf, lane by lane, without SSE4.1's rounding: through a truncation
+ * where |v| < 2^23 (beyond it every float is an integer), with v's sign
+ * (floorf(-0.0) is -0.0; NaN stays NaN). */
+HGL_SSE2_ATTR static inline __m128 floor_sse2(__m128 v)
+{
+    const __m128 sign = _mm_set1_ps(-0.0f);
+    const __m128 t = _mm_cvtepi32_ps(_mm_cvttps_epi32(v));
+    const __m128 r = _mm_sub_ps(t, _mm_and_ps(_mm_cmpgt_ps(t, v), _mm_set1_ps(1.0f)));
+    const __m128 small = _mm_cmplt_ps(_mm_andnot_ps(sign, v), _mm_set1_ps(8388608.0f));
+    return sel_ps(small, _mm_or_ps(r, _mm_and_ps(v, sign)), v);
+}
+
+/* hgl_ftex_log2, lane by lane. */
+HGL_SSE2_ATTR static inline __m128 ftex_log2_sse2(__m128 m)
+{
+    const __m128i b = _mm_castps_si128(m);
+    __m128i e = _mm_sub_epi32(_mm_and_si128(_mm_srli_epi32(b, 23), _mm_set1_epi32(0xff)),
+                              _mm_set1_epi32(127));
+    __m128 x = _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(b, _mm_set1_epi32(0x7fffff)),
+                                             _mm_set1_epi32(0x3f800000)));
+    const __m128 big = _mm_cmpgt_ps(x, _mm_set1_ps(HGL_FTEX_SQRT2));
+    x = sel_ps(big, _mm_mul_ps(x, _mm_set1_ps(0.5f)), x);
+    e = _mm_sub_epi32(e, _mm_castps_si128(big)); /* + 1 where big (-1 lanes) */
+    const __m128 one = _mm_set1_ps(1.0f);
+    const __m128 z = _mm_div_ps(_mm_sub_ps(x, one), _mm_add_ps(x, one));
+    const __m128 z2 = _mm_mul_ps(z, z);
+    __m128 p = _mm_add_ps(_mm_set1_ps(HGL_FTEX_L5), _mm_mul_ps(z2, _mm_set1_ps(HGL_FTEX_L7)));
+    p = _mm_add_ps(_mm_set1_ps(HGL_FTEX_L3), _mm_mul_ps(z2, p));
+    p = _mm_add_ps(_mm_set1_ps(HGL_FTEX_L1), _mm_mul_ps(z2, p));
+    __m128 l = _mm_add_ps(_mm_cvtepi32_ps(e), _mm_mul_ps(z, p));
+    const __m128 inf = _mm_set1_ps(INFINITY), ninf = _mm_set1_ps(-INFINITY);
+    l = sel_ps(_mm_cmpge_ps(m, _mm_set1_ps(FLT_MIN)), l, sel_ps(_mm_cmpunord_ps(m, m), inf, ninf));
+    return sel_ps(_mm_cmpeq_ps(m, inf), inf, l);
+}
+
+/* Four texels, at element indices idx (each in the level) of tx. */
+HGL_SSE2_ATTR static inline __m128i gather_sse2(const uint8_t *tx, __m128i idx)
+{
+    int k[4];
+    uint32_t t[4];
+    _mm_storeu_si128((__m128i *)(void *)k, idx);
+    for (int j = 0; j < 4; j++)
+        memcpy(&t[j], tx + 4 * (size_t)(unsigned)k[j], 4);
+    return _mm_loadu_si128((const __m128i *)(const void *)t);
+}
+
+HGL_SSE2_ATTR static inline __m128 channel_sse2(__m128i g, int k)
+{
+    return _mm_cvtepi32_ps(_mm_and_si128(_mm_srl_epi32(g, _mm_cvtsi32_si128(8 * k)), _mm_set1_epi32(0xff)));
+}
+
+/* hgl_ftex_sample for four (s, t) in one level. */
+HGL_SSE2_ATTR static inline void ftex_sample_sse2(const struct hgl_teximage *im, bool lin, __m128 s,
+                                                  __m128 t, __m128 out[4])
+{
+    const __m128i mw = _mm_set1_epi32(im->width - 1), mh = _mm_set1_epi32(im->height - 1);
+    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+    const __m128 u = _mm_mul_ps(_mm_sub_ps(s, floor_sse2(s)), _mm_set1_ps((float)im->width));
+    const __m128 v = _mm_mul_ps(_mm_sub_ps(t, floor_sse2(t)), _mm_set1_ps((float)im->height));
+    if (!lin) {
+        const __m128i x = _mm_and_si128(_mm_cvttps_epi32(floor_sse2(u)), mw);
+        const __m128i y = _mm_and_si128(_mm_cvttps_epi32(floor_sse2(v)), mh);
+        const __m128i g = gather_sse2(im->texels, _mm_add_epi32(_mm_sll_epi32(y, shift), x));
+        for (int k = 0; k < 4; k++)
+            out[k] = channel_sse2(g, k);
+        return;
+    }
+    const __m128 half = _mm_set1_ps(0.5f), one = _mm_set1_ps(1.0f);
+    const __m128 a = _mm_sub_ps(u, half), b = _mm_sub_ps(v, half);
+    const __m128 fa = floor_sse2(a), fb = floor_sse2(b);
+    const __m128i i0 = _mm_cvttps_epi32(fa), j0 = _mm_cvttps_epi32(fb);
+    const __m128 al = _mm_sub_ps(a, fa), be = _mm_sub_ps(b, fb);
+    const __m128i i1 = _mm_add_epi32(i0, _mm_set1_epi32(1)), j1 = _mm_add_epi32(j0, _mm_set1_epi32(1));
+    const __m128i x0 = _mm_and_si128(i0, mw), x1 = _mm_and_si128(i1, mw);
+    const __m128i y0 = _mm_sll_epi32(_mm_and_si128(j0, mh), shift);
+    const __m128i y1 = _mm_sll_epi32(_mm_and_si128(j1, mh), shift);
+    const __m128i g00 = gather_sse2(im->texels, _mm_add_epi32(y0, x0));
+    const __m128i g10 = gather_sse2(im->texels, _mm_add_epi32(y0, x1));
+    const __m128i g01 = gather_sse2(im->texels, _mm_add_epi32(y1, x0));
+    const __m128i g11 = gather_sse2(im->texels, _mm_add_epi32(y1, x1));
+    const __m128 nal = _mm_sub_ps(one, al), nbe = _mm_sub_ps(one, be);
+    const __m128 w00 = _mm_mul_ps(nal, nbe), w10 = _mm_mul_ps(al, nbe);
+    const __m128 w01 = _mm_mul_ps(nal, be), w11 = _mm_mul_ps(al, be);
+    for (int k = 0; k < 4; k++)
+        out[k] = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(w00, channel_sse2(g00, k)),
+                                                  _mm_mul_ps(w10, channel_sse2(g10, k))),
+                                       _mm_mul_ps(w01, channel_sse2(g01, k))),
+                            _mm_mul_ps(w11, channel_sse2(g11, k)));
+}
+
+HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov,
+                                    uint8_t *rgba)
+{
+    struct hgl_ftex_chunk c;
+    hgl_ftex_setup(f, x0, &c);
+    const struct hgl_sampler *sm = f->sm;
+    const __m128 lanes = _mm_setr_ps(0, 1, 2, 3);
+    const __m128 S0 = _mm_set1_ps(c.S0), S1 = _mm_set1_ps(c.S1), T0 = _mm_set1_ps(c.T0),
+                 T1 = _mm_set1_ps(c.T1), Q0 = _mm_set1_ps(c.Q0), Q1 = _mm_set1_ps(c.Q1);
+    const __m128 W = _mm_set1_ps(c.w), H = _mm_set1_ps(c.h), one = _mm_set1_ps(1.0f);
+    for (int i = 0; i < n; i += 4) {
+        uint8_t cv[4] = {0};
+        memcpy(cv, cov + i, (size_t)(n - i < 4 ? n - i : 4));
+        uint32_t c4;
+        memcpy(&c4, cv, 4);
+        if (!c4)
+            continue;
+        const __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), lanes);
+        /* hgl_ftex_coords */
+        const __m128 sp = _mm_add_ps(_mm_set1_ps(c.sp), _mm_mul_ps(S0, fi));
+        const __m128 tp = _mm_add_ps(_mm_set1_ps(c.tp), _mm_mul_ps(T0, fi));
+        const __m128 qp = _mm_add_ps(_mm_set1_ps(c.qp), _mm_mul_ps(Q0, fi));
+        const __m128 iq = _mm_div_ps(one, qp);
+        const __m128 ss = _mm_mul_ps(sp, iq), tt = _mm_mul_ps(tp, iq);
+        const __m128 ux = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S0, _mm_mul_ps(ss, Q0)), iq), W);
+        const __m128 uy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S1, _mm_mul_ps(ss, Q1)), iq), W);
+        const __m128 vx = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T0, _mm_mul_ps(tt, Q0)), iq), H);
+        const __m128 vy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T1, _mm_mul_ps(tt, Q1)), iq), H);
+        const __m128 A = _mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(vx, vx));
+        const __m128 B = _mm_add_ps(_mm_mul_ps(uy, uy), _mm_mul_ps(vy, vy));
+        __m128 l = _mm_mul_ps(_mm_set1_ps(0.5f), ftex_log2_sse2(_mm_max_ps(A, B)));
+        l = _mm_max_ps(l, _mm_set1_ps(c.lmin));
+        l = _mm_min_ps(l, _mm_set1_ps(c.lmax));
+        /* the levels, lane by lane; one vector when the lanes agree */
+        float lam[4];
+        _mm_storeu_ps(lam, l);
+        struct hgl_ftex_levels lv[4];
+        bool same = true;
+        int first = -1;
+        for (int j = 0; j < 4; j++) {
+            if (!cv[j])
+                continue;
+            lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
+            if (first < 0)
+                first = j;
+            else if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb || lv[j].lin != lv[first].lin)
+                same = false;
+        }
+        if (!same) {
+            for (int j = 0; j < 4; j++)
+                if (cv[j])
+                    hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+            continue;
+        }
+        const struct hgl_ftex_levels L = lv[first];
+        __m128 T[4];
+        ftex_sample_sse2(&sm->level[L.la], L.lin, ss, tt, T);
+        if (L.la != L.lb) {
+            float fr[4] = {0};
+            for (int j = 0; j < 4; j++)
+                if (cv[j])
+                    fr[j] = lv[j].f;
+            const __m128 fv = _mm_loadu_ps(fr), nf = _mm_sub_ps(one, fv);
+            __m128 U[4];
+            ftex_sample_sse2(&sm->level[L.lb], L.lin, ss, tt, U);
+            for (int k = 0; k < 4; k++)
+                T[k] = _mm_add_ps(_mm_mul_ps(nf, T[k]), _mm_mul_ps(fv, U[k]));
+        }
+        /* hgl_ftex_finish */
+        __m128 l1 = _mm_setzero_ps(), l2 = l1;
+        if (f->smooth) {
+            const __m128 E0 = _mm_add_ps(_mm_set1_ps(c.e[0]), _mm_mul_ps(_mm_set1_ps(c.a[0]), fi));
+            const __m128 E1 = _mm_add_ps(_mm_set1_ps(c.e[1]), _mm_mul_ps(_mm_set1_ps(c.a[1]), fi));
+            const __m128 E2 = _mm_add_ps(_mm_set1_ps(c.e[2]), _mm_mul_ps(_mm_set1_ps(c.a[2]), fi));
+            const __m128 inv = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(E0, E1), E2));
+            l1 = _mm_mul_ps(E1, inv);
+            l2 = _mm_mul_ps(E2, inv);
+        }
+        __m128i ch[4];
+        for (int k = 0; k < 4; k++) {
+            __m128 y = T[k];
+            if (!f->replace) {
+                __m128 cf = _mm_set1_ps(f->c0[k]);
+                if (f->smooth)
+                    cf = _mm_add_ps(_mm_add_ps(cf, _mm_mul_ps(l1, _mm_set1_ps(f->d1[k]))),
+                                    _mm_mul_ps(l2, _mm_set1_ps(f->d2[k])));
+                y = _mm_mul_ps(cf, y);
+            }
+            y = _mm_add_ps(y, _mm_set1_ps(0.5f));
+            y = _mm_max_ps(y, _mm_setzero_ps());
+            y = _mm_min_ps(y, _mm_set1_ps(255.0f));
+            ch[k] = _mm_cvttps_epi32(y);
+        }
+        const __m128i px = _mm_or_si128(_mm_or_si128(ch[0], _mm_slli_epi32(ch[1], 8)),
+                                        _mm_or_si128(_mm_slli_epi32(ch[2], 16), _mm_slli_epi32(ch[3], 24)));
+        uint32_t out[4];
+        _mm_storeu_si128((__m128i *)(void *)out, px);
+        for (int j = 0; j < 4; j++)
+            if (cv[j])
+                memcpy(rgba + 4 * (i + j), &out[j], 4);
+    }
+}
+
 const struct hgl_kernels hgl_kernels_sse2 = {"sse2",      cov_sse2,       depth_sse2,
                                              color_sse2,  zrange_sse2,    hgl_bilinear_c,
-                                             hgl_trilinear_c};
+                                             hgl_trilinear_c, ftex_sse2};
 #endif

@@ -2,7 +2,8 @@
  * The pixel loop's data-parallel stages, in three implementations chosen
  * once at run time: plain C (always present, the reference), SSE2 and AVX2
  * (x86 only; AVX2 when the CPU has it).  Every implementation performs the
- * same IEEE double operations in the same order as the plain C one (no
+ * same IEEE operations (double, and float in the texture stage of
+ * GL_FASTEST) in the same order as the plain C one (no
  * fused multiply-adds: -ffp-contract=off, and no FMA instructions), so the
  * results are bit-identical whichever runs; tests/simd checks that.
  *
@@ -65,6 +66,25 @@ typedef void (*hgl_bilinear_fn)(const struct hgl_teximage *im, double s, double 
 typedef void (*hgl_trilinear_fn)(const struct hgl_teximage *a, const struct hgl_teximage *b,
                                  double s, double t, double f, double out[4]);
 
+/* The single-precision textured stage of GL_FASTEST (see kern_ftex.h): the
+ * pixels with cov[i] == 1 among x0 .. x0 + n - 1 of one row, textured
+ * from a 2D sampler whose levels all repeat and have power-of-two sides
+ * without a border, the texture environment MODULATE (or REPLACE of an RGBA
+ * texture), written to rgba + 4 * i with nothing after it.  The planes and
+ * edges are in double as the triangle's setup has them; each chunk starts
+ * from their double values at its first pixel, and everything per pixel
+ * is float. */
+struct hgl_sampler;
+struct hgl_ftex_args {
+    const struct hgl_sampler *sm;
+    double S[2], T[2], Q[2];  /* x and y coefficients of the texture planes */
+    double rs, rt, rq;        /* their value at (0, y + 1/2) */
+    double a[3], r[3];        /* the edges, as in hgl_color_args (smooth color) */
+    bool smooth;              /* c0 + l1 d1 + l2 d2, else c0 */
+    bool replace;             /* REPLACE, else MODULATE */
+    float c0[4], d1[4], d2[4];
+};
+
 struct hgl_kernels {
     const char *name;
     unsigned (*coverage)(const struct hgl_cov_args *c, int x0, int n, uint8_t *cov);
@@ -74,6 +94,7 @@ struct hgl_kernels {
     hgl_zrange_fn zrange;
     hgl_bilinear_fn bilinear;
     hgl_trilinear_fn trilinear;
+    void (*ftex)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
 };
 
 extern const struct hgl_kernels hgl_kernels_c;
@@ -82,6 +103,7 @@ extern const struct hgl_kernels hgl_kernels_c;
 void hgl_bilinear_c(const struct hgl_teximage *im, double s, double t, double out[4]);
 void hgl_trilinear_c(const struct hgl_teximage *a, const struct hgl_teximage *b, double s,
                      double t, double f, double out[4]);
+void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;

@@ -100,7 +100,8 @@ static inline struct texcoord tex_exact(const struct tri_ctx *t, double px, doub
     return (struct texcoord){s, tt, hgl_texture_lod_inline(sm, sqrt(m)), qp};
 }
 
-/* GL_FASTEST: exact at the ends of screen-aligned spans of FAST_SPAN pixels,
+/* GL_FASTEST where the single-precision stage (kern_ftex.h) does not take
+ * the state: exact at the ends of screen-aligned spans of FAST_SPAN pixels,
  * linear in between where that is close to exact, exact elsewhere.
  *
  * Across a span whose ends have coordinates u_a, u_b (in texels) and
@@ -291,6 +292,35 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     /* the color stage: smooth color, written as it is */
     const bool ck = smooth && !tex && !ops && st->color_mask == 15u;
     const bool planes = tri->test_depth_planes || tri->nclip || st->polygon_stipple;
+    /* the single-precision texture stage of GL_FASTEST (kern_ftex.h): the
+     * states it computes, with nothing after texturing but the write, and
+     * the depth test (if any) already done by the depth stage */
+    const struct hgl_sampler *sm = st->sampler;
+    const bool fk = tex && !ops && (!depth || zk) && st->tex_fastest && st->color_mask == 15u &&
+                    sm->pot_repeat &&
+                    (st->texenv == HGL_ENV_MODULATE
+                         ? sm->base == HGL_BASE_RGBA || sm->base == HGL_BASE_RGB
+                         : st->texenv == HGL_ENV_REPLACE && sm->base == HGL_BASE_RGBA);
+    struct hgl_ftex_args fa;
+    if (fk) {
+        fa.sm = sm;
+        fa.S[0] = t->p->S[0];
+        fa.S[1] = t->p->S[1];
+        fa.T[0] = t->p->T[0];
+        fa.T[1] = t->p->T[1];
+        fa.Q[0] = t->p->Q[0];
+        fa.Q[1] = t->p->Q[1];
+        fa.smooth = smooth;
+        fa.replace = st->texenv == HGL_ENV_REPLACE;
+        for (int k = 0; k < 3; k++)
+            fa.a[k] = tri->e[k][0];
+        for (int k = 0; k < 4; k++) {
+            const float a0 = smooth ? t->p->attr[0][k] : (float)t->p->flat_color[k];
+            fa.c0[k] = a0;
+            fa.d1[k] = smooth ? t->p->attr[1][k] - a0 : 0.0f;
+            fa.d2[k] = smooth ? t->p->attr[2][k] - a0 : 0.0f;
+        }
+    }
 
     struct hgl_cov_args ca = {{tri->e[0][0], tri->e[1][0], tri->e[2][0]},
                               {0.0, 0.0, 0.0},
@@ -340,6 +370,14 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             cc.r[0] = r0;
             cc.r[1] = r1;
             cc.r[2] = r2;
+        }
+        if (fk) {
+            fa.rs = rs;
+            fa.rt = rt;
+            fa.rq = rq;
+            fa.r[0] = r0;
+            fa.r[1] = r1;
+            fa.r[2] = r2;
         }
 
         for (int x0 = xs; x0 < xe; x0 += HGL_CHUNK) {
@@ -402,6 +440,15 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                 } else {
                     K->color(&cc, x0, n, cov, out);
                 }
+                continue;
+            }
+
+            if (fk) {
+                uint8_t *out = fb->color + 4 * (row + (size_t)x0);
+                if (short_span)
+                    hgl_ftex_c(&fa, x0, n, cov, out);
+                else
+                    K->ftex(&fa, x0, n, cov, out);
                 continue;
             }
 

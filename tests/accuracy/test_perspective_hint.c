@@ -1,10 +1,12 @@
 /*
  * The cost in accuracy of GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST.
  *
- * hgl's GL_FASTEST interpolates texture coordinates linearly over
- * screen-aligned 8-pixel spans whose ends are exact (src/raster/tri.c).
+ * hgl's GL_FASTEST textures this scene (GL_REPLACE of a repeating RGBA
+ * texture of power-of-two size) in single precision (src/raster/kern_ftex.h);
+ * other states interpolate texture coordinates linearly over screen-aligned
+ * 8-pixel spans whose ends are exact (src/raster/tri.c).
  * Against GL_NICEST (exact at every pixel) on a receding, rolled floor (the
- * hard case for that scheme: depth varies along the spans), this test measures and bounds the error in the
+ * hard case for the spans: depth varies along them), this test measures and bounds the error in the
  * texture coordinates themselves, with a texture that encodes them: the
  * texel hgl fetched may differ from the exact one by at most MAX_TEXEL_ERR
  * texels in u and v, and the image's PSNR against GL_NICEST must stay

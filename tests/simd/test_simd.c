@@ -36,6 +36,7 @@
 
 #include "fragment/texture.h"
 #include "raster/kernels.h"
+#include "raster/kern_ftex.h"
 
 static const char *const names[] = {"c", "sse2", "avx2"};
 
@@ -169,6 +170,164 @@ static void check_texture(const struct hgl_kernels *k)
     }
 }
 
+
+/* A random sampler for the single-precision texture stage: levels b..q of
+ * power-of-two sides (not necessarily halving: the stage does not care),
+ * random filters and level-of-detail range. */
+static struct hgl_sampler ftex_sampler(const uint8_t *texels)
+{
+    struct hgl_sampler sm;
+    memset(&sm, 0, sizeof sm);
+    sm.dims = 2;
+    sm.base = next() % 2 ? HGL_BASE_RGBA : HGL_BASE_RGB;
+    sm.base_level = (int)(next() % 3);
+    sm.max_level = sm.base_level + (int)(next() % 6);
+    for (int l = sm.base_level; l <= sm.max_level; l++)
+        sm.level[l] = (struct hgl_teximage){1 << (next() % 8), 1 << (next() % 7), 0, texels};
+    sm.min_filter = (enum hgl_filter)(next() % 6);
+    sm.mag_filter = next() % 2 ? HGL_FILTER_LINEAR : HGL_FILTER_NEAREST;
+    sm.min_lod = next() % 4 ? -1000.0 : (urand() * 2 - 1) * 4;
+    sm.max_lod = next() % 4 ? 1000.0 : urand() * 8;
+    sm.pot_repeat = true;
+    return sm;
+}
+
+static void ftex_random_args(struct hgl_ftex_args *a, const struct hgl_sampler *sm)
+{
+    a->sm = sm;
+    const double sc = next() % 3 ? 1.0 : 1e6 * urand();
+    for (int k = 0; k < 2; k++) {
+        a->S[k] = next() % 30 ? (urand() * 2 - 1) * sc : val(sc);
+        a->T[k] = next() % 30 ? (urand() * 2 - 1) * sc : val(sc);
+        a->Q[k] = next() % 30 ? (urand() * 2 - 1) * 0.01 * sc : val(sc);
+    }
+    a->rs = (urand() * 2 - 1) * 300 * sc;
+    a->rt = (urand() * 2 - 1) * 300 * sc;
+    a->rq = (0.5 + urand()) * 100 * sc;
+    for (int e = 0; e < 3; e++) {
+        a->a[e] = next() % 30 ? (urand() * 2 - 1) * 4 : val(4);
+        a->r[e] = (urand() * 2 - 1) * 400;
+    }
+    a->smooth = next() % 2;
+    a->replace = next() % 3 == 0;
+    for (int k = 0; k < 4; k++) {
+        a->c0[k] = (float)(urand() * 1.2 - 0.1);
+        a->d1[k] = (float)(urand() * 2 - 1);
+        a->d2[k] = (float)(urand() * 2 - 1);
+    }
+}
+
+static void check_ftex(const struct hgl_kernels *k)
+{
+    static uint8_t texels[128 * 64 * 4];
+    for (size_t i = 0; i < sizeof texels; i++)
+        texels[i] = (uint8_t)next();
+    for (int it = 0; it < 20000; it++) {
+        const struct hgl_sampler sm = ftex_sampler(texels);
+        struct hgl_ftex_args a;
+        ftex_random_args(&a, &sm);
+        const int x0 = (int)(next() % 1000), n = 1 + (int)(next() % HGL_CHUNK);
+        uint8_t cov[HGL_CHUNK], want[HGL_CHUNK * 4], got[HGL_CHUNK * 4];
+        for (int i = 0; i < n; i++)
+            cov[i] = next() % 4 != 0;
+        memset(want, 0x5a, sizeof want);
+        memset(got, 0x5a, sizeof got);
+        hgl_kernels_c.ftex(&a, x0, n, cov, want);
+        k->ftex(&a, x0, n, cov, got);
+        assert_memory_equal(want, got, sizeof want);
+    }
+}
+
+
+/* The plain C single-precision texture stage against the exact formulas
+ * computed here in long double, where its float arithmetic may differ by
+ * at most one step: GL_LINEAR in one level (continuous in s and t, so a
+ * small coordinate error is a small color error), smooth color
+ * perspective-correct, MODULATE.  And its log2 against the C library's. */
+static void test_c_ftex_formula(void **state)
+{
+    (void)state;
+    static uint8_t tx[32 * 16 * 4];
+    for (size_t i = 0; i < sizeof tx; i++)
+        tx[i] = (uint8_t)next();
+    struct hgl_sampler sm;
+    memset(&sm, 0, sizeof sm);
+    sm.dims = 2;
+    sm.base = HGL_BASE_RGBA;
+    sm.level[0] = (struct hgl_teximage){32, 16, 0, tx};
+    sm.min_filter = sm.mag_filter = HGL_FILTER_LINEAR;
+    sm.min_lod = -1000.0;
+    sm.max_lod = 1000.0;
+    sm.pot_repeat = true;
+    long checked = 0, exact = 0;
+    for (int it = 0; it < 3000; it++) {
+        struct hgl_ftex_args a = {.sm = &sm, .smooth = true, .replace = false};
+        /* planes of a triangle in front of the eye: q > 0 over the chunk */
+        a.S[0] = (urand() * 2 - 1) * 0.05;
+        a.S[1] = (urand() * 2 - 1) * 0.05;
+        a.T[0] = (urand() * 2 - 1) * 0.05;
+        a.T[1] = (urand() * 2 - 1) * 0.05;
+        a.Q[0] = (urand() * 2 - 1) * 0.002;
+        a.Q[1] = 0.0;
+        a.rs = (urand() * 2 - 1) * 20;
+        a.rt = (urand() * 2 - 1) * 20;
+        a.rq = 2.0 + urand();
+        for (int e = 0; e < 3; e++) {
+            a.a[e] = (urand() * 2 - 1) * 0.001;
+            a.r[e] = 0.2 + urand();
+        }
+        for (int k = 0; k < 4; k++) {
+            a.c0[k] = (float)urand();
+            a.d1[k] = (float)(urand() - a.c0[k]);
+            a.d2[k] = (float)(urand() - a.c0[k]);
+        }
+        const int x0 = (int)(next() % 600);
+        uint8_t cov[HGL_CHUNK], out[HGL_CHUNK * 4];
+        memset(cov, 1, sizeof cov);
+        hgl_kernels_c.ftex(&a, x0, HGL_CHUNK, cov, out);
+        for (int i = 0; i < HGL_CHUNK; i++) {
+            const long double px = x0 + i + 0.5L;
+            const long double q = a.Q[0] * px + a.rq;
+            const long double ss = (a.S[0] * px + a.rs) / q, tt = (a.T[0] * px + a.rt) / q;
+            const long double u = (ss - floorl(ss)) * 32 - 0.5L, v = (tt - floorl(tt)) * 16 - 0.5L;
+            const long double fu = u - floorl(u), fv = v - floorl(v);
+            const long iu = (long)floorl(u), iv = (long)floorl(v);
+            long double E[3], sum = 0;
+            for (int e = 0; e < 3; e++)
+                sum += E[e] = a.a[e] * px + a.r[e];
+            for (int ch = 0; ch < 4; ch++) {
+                long double T = 0;
+                for (int dy = 0; dy < 2; dy++)
+                    for (int dx = 0; dx < 2; dx++) {
+                        const long tx_ = ((iu + dx) % 32 + 32) % 32, ty_ = ((iv + dy) % 16 + 16) % 16;
+                        T += (dx ? fu : 1 - fu) * (dy ? fv : 1 - fv) * tx[(ty_ * 32 + tx_) * 4 + ch];
+                    }
+                const long double cf = a.c0[ch] + E[1] / sum * a.d1[ch] + E[2] / sum * a.d2[ch];
+                long double want = cf * T;
+                want = want < 0 ? 0 : want > 255 ? 255 : want;
+                const int d = abs((int)out[4 * i + ch] - (int)floorl(want + 0.5L));
+                assert_true(d <= 1);
+                exact += d == 0;
+                checked++;
+            }
+        }
+    }
+    print_message("simd: float texture stage: %.3f%% of %ld channels exact, the rest off by 1\n",
+                  100.0 * exact / checked, checked);
+    assert_true(exact > checked * 99 / 100);
+    for (int it = 0; it < 100000; it++) {
+        const float m = (float)ldexp(0.5 + urand(), (int)(next() % 250) - 125);
+        /* the series' error, and the rounding of e + series to float */
+        const double l = log2((double)m);
+        assert_true(fabs(hgl_ftex_log2(m) - l) <= 2e-7 + 6e-8 * fabs(l));
+    }
+    assert_true(hgl_ftex_log2(0.0f) == -INFINITY);
+    assert_true(hgl_ftex_log2(1e-40f) == -INFINITY); /* subnormal */
+    assert_true(hgl_ftex_log2(INFINITY) == INFINITY);
+    assert_true(hgl_ftex_log2(NAN) == INFINITY);
+    assert_true(hgl_ftex_log2(1.0f) == 0.0f);
+}
+
 static void test_kernels_identical(void **state)
 {
     (void)state;
@@ -182,6 +341,7 @@ static void test_kernels_identical(void **state)
         check_depth(k);
         check_color(k);
         check_texture(k);
+        check_ftex(k);
         tried++;
     }
     print_message("simd: compared %d SIMD implementation(s) with the plain C one\n", tried);
@@ -415,6 +575,33 @@ static void scene(int k)
         random_tris(10, 100, 1.5f, true);
         break;
     }
+    case 8: { /* GL_FASTEST's float texture stage with other filters, flat, REPLACE */
+        static const GLint mins[4] = {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                      GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR};
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+        glEnable(GL_TEXTURE_2D);
+        glMatrixMode(GL_PROJECTION);
+        glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
+        glMatrixMode(GL_MODELVIEW);
+        glTranslatef(0, 0, -1.5f);
+        glRotatef(70.0f, 1, 0, 0);
+        for (int m = 0; m < 4; m++) {
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mins[m]);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, m % 2 ? GL_LINEAR : GL_NEAREST);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, m == 1 ? GL_REPLACE : GL_MODULATE);
+            glShadeModel(m == 0 ? GL_FLAT : GL_SMOOTH);
+            glPushMatrix();
+            glTranslatef(0.1f * (float)m - 0.15f, 0, 0);
+            if (m == 2)
+                quads();
+            random_tris(40 + (unsigned)m, 120, 0.9f, false);
+            glPopMatrix();
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        break;
+    }
     default: /* stacked textured quads: whole chunks hidden */
         glEnable(GL_TEXTURE_2D);
         glDepthFunc(GL_LEQUAL);
@@ -424,7 +611,7 @@ static void scene(int k)
         break;
     }
 }
-#define NSCENES 8
+#define NSCENES 9
 
 static void reset(void)
 {
@@ -526,6 +713,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_c_kernels_formulas),
         cmocka_unit_test(test_c_bilinear_formula),
+        cmocka_unit_test(test_c_ftex_formula),
         cmocka_unit_test(test_kernels_identical),
         cmocka_unit_test(test_scenes_identical),
     };

@@ -1,0 +1,262 @@
+/*
+ * The single-precision textured stage of GL_FASTEST (kernels.h,
+ * hgl_ftex_args), one pixel at a time in plain C: the reference every
+ * implementation matches bit for bit.  The SIMD implementations compute
+ * the same float operations in the same order for eight (AVX2) or four
+ * (SSE2) pixels at once, and fall back to hgl_ftex_pixel for lanes that
+ * would sample different mipmap levels.
+ *
+ * What it computes is the exact path's texturing (tri.c tex_exact and
+ * fragment/texture.c) with floats where that path has doubles:
+ *  - the texture planes S, T, Q are evaluated in double at the chunk's
+ *    first pixel and scaled by 1/Q there, so that per pixel only a short
+ *    step i (0 <= i < HGL_CHUNK) is taken in float: s = (S + S_x i) / (Q +
+ *    Q_x i) keeps a relative error of a few float ulps however large the
+ *    triangle's coordinates;
+ *  - the level of detail from the same exact derivatives, with a log2 of
+ *    its own (below) instead of the C library's;
+ *  - bilinear weights and texels (0..255) in float, the environment on
+ *    the 0..255 scale and one rounding to 8 bits.
+ * The error this leaves against the exact path is measured by
+ * tests/accuracy and the benchmark.
+ */
+#ifndef HGL_RASTER_KERN_FTEX_H
+#define HGL_RASTER_KERN_FTEX_H
+
+#include "kernels.h"
+
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <string.h>
+
+#include "fragment/texture.h"
+
+/* A chunk's starting values, in float (see hgl_ftex_setup). */
+struct hgl_ftex_chunk {
+    float sp, tp, qp;         /* the planes at the first pixel, over q there */
+    float S0, S1, T0, T1, Q0, Q1; /* their x and y steps, over the same q */
+    float e[3], a[3];         /* edges at the first pixel and x steps, over their sum */
+    float w, h;               /* the base level's size (for the level of detail) */
+    float lmin, lmax, cmag;   /* GL_TEXTURE_MIN_LOD, MAX_LOD; magnification below cmag */
+};
+
+/* A double as a float, out-of-range values as the largest float of their
+ * sign (the conversion itself is undefined there). */
+static inline float hgl_ftex_narrow(double v)
+{
+    if (v > FLT_MAX)
+        return FLT_MAX;
+    if (v < -FLT_MAX)
+        return -FLT_MAX;
+    return (float)v;
+}
+
+/* 1 / v when that is a usable scale, else 1. */
+static inline double hgl_ftex_scale(double v)
+{
+    return v != 0.0 && isfinite(v) && isfinite(1.0 / v) ? 1.0 / v : 1.0;
+}
+
+static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct hgl_ftex_chunk *c)
+{
+    const double px = x0 + 0.5;
+    const double sp = f->S[0] * px + f->rs, tp = f->T[0] * px + f->rt, qp = f->Q[0] * px + f->rq;
+    const double nq = hgl_ftex_scale(qp);
+    c->sp = hgl_ftex_narrow(sp * nq);
+    c->tp = hgl_ftex_narrow(tp * nq);
+    c->qp = hgl_ftex_narrow(qp * nq);
+    c->S0 = hgl_ftex_narrow(f->S[0] * nq);
+    c->S1 = hgl_ftex_narrow(f->S[1] * nq);
+    c->T0 = hgl_ftex_narrow(f->T[0] * nq);
+    c->T1 = hgl_ftex_narrow(f->T[1] * nq);
+    c->Q0 = hgl_ftex_narrow(f->Q[0] * nq);
+    c->Q1 = hgl_ftex_narrow(f->Q[1] * nq);
+    double E[3];
+    for (int k = 0; k < 3; k++)
+        E[k] = f->a[k] * px + f->r[k];
+    const double ne = f->smooth ? hgl_ftex_scale(E[0] + E[1] + E[2]) : 1.0;
+    for (int k = 0; k < 3; k++) {
+        c->e[k] = f->smooth ? hgl_ftex_narrow(E[k] * ne) : 0.0f;
+        c->a[k] = f->smooth ? hgl_ftex_narrow(f->a[k] * ne) : 0.0f;
+    }
+    const struct hgl_sampler *sm = f->sm;
+    c->w = (float)sm->level[sm->base_level].width;
+    c->h = (float)sm->level[sm->base_level].height;
+    c->lmin = hgl_ftex_narrow(sm->min_lod);
+    c->lmax = hgl_ftex_narrow(sm->max_lod);
+    c->cmag = (float)hgl_texture_mag_c(sm);
+}
+
+/* 2 / ln 2 divided by 1, 3, 5, 7: log2 x = (2 / ln 2) atanh z with
+ * z = (x - 1) / (x + 1), whose series z + z^3/3 + ... with |z| < 0.172
+ * (x in [sqrt(1/2), sqrt(2)]) is within a float ulp after four terms. */
+#define HGL_FTEX_L1 2.8853900817779268f
+#define HGL_FTEX_L3 0.9617966939259756f
+#define HGL_FTEX_L5 0.5770780163555854f
+#define HGL_FTEX_L7 0.4121985831111324f
+#define HGL_FTEX_SQRT2 1.41421356f
+
+/* log2 m for m >= 0: -inf for 0 and subnormals, +inf for +inf and NaN (the
+ * coarsest level, as the exact path takes it). */
+static inline float hgl_ftex_log2(float m)
+{
+    uint32_t b;
+    memcpy(&b, &m, sizeof b);
+    int e = (int)(b >> 23 & 0xffu) - 127;
+    const uint32_t mb = (b & 0x7fffffu) | 0x3f800000u;
+    float x;
+    memcpy(&x, &mb, sizeof x);
+    if (x > HGL_FTEX_SQRT2) {
+        x = x * 0.5f;
+        e = e + 1;
+    }
+    const float z = (x - 1.0f) / (x + 1.0f), z2 = z * z;
+    float l = (float)e + z * (HGL_FTEX_L1 + z2 * (HGL_FTEX_L3 + z2 * (HGL_FTEX_L5 + z2 * HGL_FTEX_L7)));
+    if (!(m >= FLT_MIN))
+        l = m != m ? INFINITY : -INFINITY;
+    if (m == INFINITY)
+        l = INFINITY;
+    return l;
+}
+
+/* s/q, t/q and the clamped level of detail at step i of the chunk. */
+static inline void hgl_ftex_coords(const struct hgl_ftex_chunk *c, float fi, float *s, float *t,
+                                   float *lambda)
+{
+    const float sp = c->sp + c->S0 * fi, tp = c->tp + c->T0 * fi, qp = c->qp + c->Q0 * fi;
+    const float iq = 1.0f / qp;
+    const float ss = sp * iq, tt = tp * iq;
+    const float ux = (c->S0 - ss * c->Q0) * iq * c->w, uy = (c->S1 - ss * c->Q1) * iq * c->w;
+    const float vx = (c->T0 - tt * c->Q0) * iq * c->h, vy = (c->T1 - tt * c->Q1) * iq * c->h;
+    const float A = ux * ux + vx * vx, B = uy * uy + vy * vy;
+    const float m = A > B ? A : B;
+    float l = 0.5f * hgl_ftex_log2(m);
+    l = l > c->lmin ? l : c->lmin;
+    l = l < c->lmax ? l : c->lmax;
+    *s = ss;
+    *t = tt;
+    *lambda = l;
+}
+
+/* The levels a pixel samples: la alone (la == lb), or (1 - f) la + f lb;
+ * lin: GL_LINEAR within a level, else GL_NEAREST (spec 3.8.8). */
+struct hgl_ftex_levels {
+    int la, lb;
+    float f;
+    bool lin;
+};
+
+static inline struct hgl_ftex_levels hgl_ftex_choose(const struct hgl_sampler *sm,
+                                                    const struct hgl_ftex_chunk *c, float lambda)
+{
+    const int b = sm->base_level, q = sm->max_level;
+    if (!(lambda > c->cmag))
+        return (struct hgl_ftex_levels){b, b, 0.0f, sm->mag_filter == HGL_FILTER_LINEAR};
+    switch (sm->min_filter) {
+    case HGL_FILTER_NEAREST:
+    case HGL_FILTER_LINEAR:
+        return (struct hgl_ftex_levels){b, b, 0.0f, sm->min_filter == HGL_FILTER_LINEAR};
+    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
+    case HGL_FILTER_LINEAR_MIPMAP_NEAREST: {
+        const bool lin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+        int d = q;
+        if (lambda <= 0.5f)
+            d = b;
+        else if (lambda <= (float)(q - b) + 0.5f)
+            d = b + (int)ceilf(lambda - 0.5f);
+        return (struct hgl_ftex_levels){d, d, 0.0f, lin};
+    }
+    default: {
+        const bool lin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+        if (lambda >= (float)(q - b))
+            return (struct hgl_ftex_levels){q, q, 0.0f, lin};
+        const float fl = floorf(lambda);
+        const int d = b + (int)fl;
+        return (struct hgl_ftex_levels){d, d + 1, lambda - fl, lin};
+    }
+    }
+}
+
+/* A float as an int when it is one in range, else INT_MIN (what the SIMD
+ * conversions give). */
+static inline int hgl_ftex_int(float v)
+{
+    return v >= -2147483648.0f && v < 2147483648.0f ? (int)v : INT_MIN;
+}
+
+/* The texels (0..255 per channel) at (s, t) in level im: the texel holding
+ * (u, v) = (frac(s) w, frac(t) h), or the four around (u - 1/2, v - 1/2)
+ * weighted ((w00 t00 + w10 t10) + w01 t01) + w11 t11. */
+static inline void hgl_ftex_sample(const struct hgl_teximage *im, bool lin, float s, float t,
+                                   float out[4])
+{
+    const unsigned mw = (unsigned)im->width - 1u, mh = (unsigned)im->height - 1u;
+    const float u = (s - floorf(s)) * (float)im->width, v = (t - floorf(t)) * (float)im->height;
+    const uint8_t *tx = im->texels;
+    const size_t row = (size_t)im->width;
+    if (!lin) {
+        const size_t x = (unsigned)hgl_ftex_int(floorf(u)) & mw;
+        const size_t y = (unsigned)hgl_ftex_int(floorf(v)) & mh;
+        const uint8_t *p = tx + (y * row + x) * 4;
+        for (int k = 0; k < 4; k++)
+            out[k] = (float)p[k];
+        return;
+    }
+    const float a = u - 0.5f, b = v - 0.5f, fa = floorf(a), fb = floorf(b);
+    const unsigned i0 = (unsigned)hgl_ftex_int(fa), j0 = (unsigned)hgl_ftex_int(fb);
+    const float al = a - fa, be = b - fb;
+    const size_t x0 = i0 & mw, x1 = (i0 + 1u) & mw;
+    const size_t y0 = (j0 & mh) * row, y1 = ((j0 + 1u) & mh) * row;
+    const uint8_t *p00 = tx + (y0 + x0) * 4, *p10 = tx + (y0 + x1) * 4;
+    const uint8_t *p01 = tx + (y1 + x0) * 4, *p11 = tx + (y1 + x1) * 4;
+    const float w00 = (1.0f - al) * (1.0f - be), w10 = al * (1.0f - be);
+    const float w01 = (1.0f - al) * be, w11 = al * be;
+    for (int k = 0; k < 4; k++)
+        out[k] = w00 * (float)p00[k] + w10 * (float)p10[k] + w01 * (float)p01[k] +
+                 w11 * (float)p11[k];
+}
+
+/* The fragment color at step i (smooth: perspective-correct, as the exact
+ * path's l1 and l2), then the environment and the 8-bit result, from the
+ * filtered texel T (0..255). */
+static inline void hgl_ftex_finish(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
+                                   float fi, const float T[4], uint8_t *out)
+{
+    float l1 = 0.0f, l2 = 0.0f;
+    if (f->smooth) {
+        const float E0 = c->e[0] + c->a[0] * fi, E1 = c->e[1] + c->a[1] * fi,
+                    E2 = c->e[2] + c->a[2] * fi;
+        const float inv = 1.0f / (E0 + E1 + E2);
+        l1 = E1 * inv;
+        l2 = E2 * inv;
+    }
+    for (int k = 0; k < 4; k++) {
+        const float cf = f->smooth ? f->c0[k] + l1 * f->d1[k] + l2 * f->d2[k] : f->c0[k];
+        float y = (f->replace ? T[k] : cf * T[k]) + 0.5f;
+        y = y > 0.0f ? y : 0.0f;
+        y = y < 255.0f ? y : 255.0f;
+        out[k] = (uint8_t)(int)y;
+    }
+}
+
+/* The whole stage at step i of the chunk. */
+static inline void hgl_ftex_pixel(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
+                                  int i, uint8_t *out)
+{
+    const float fi = (float)i;
+    float s, t, lambda;
+    hgl_ftex_coords(c, fi, &s, &t, &lambda);
+    const struct hgl_ftex_levels lv = hgl_ftex_choose(f->sm, c, lambda);
+    float A[4];
+    hgl_ftex_sample(&f->sm->level[lv.la], lv.lin, s, t, A);
+    if (lv.la != lv.lb) {
+        float B[4];
+        hgl_ftex_sample(&f->sm->level[lv.lb], lv.lin, s, t, B);
+        for (int k = 0; k < 4; k++)
+            A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
+    }
+    hgl_ftex_finish(f, c, fi, A, out);
+}
+
+#endif
