@@ -340,6 +340,20 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         }
     }
 
+    /* A small triangle's rows are mostly each a cache line or two of the
+     * depth and color buffers, not yet in cache: ask for all of them at
+     * once, so that their misses overlap instead of coming row by row. */
+    if (tri->box.y1 - tri->box.y0 <= 16 && tri->box.x1 - tri->box.x0 <= 32)
+        for (int y = tri->box.y0; y < tri->box.y1; y++) {
+            const size_t a = (size_t)y * (size_t)fb->width + (size_t)tri->box.x0;
+            const size_t b = a + (size_t)(tri->box.x1 - tri->box.x0 - 1);
+            if (depth) {
+                __builtin_prefetch(fb->depth + a, 1);
+                __builtin_prefetch(fb->depth + b, 1);
+            }
+            __builtin_prefetch(fb->color + 4 * a, 1);
+            __builtin_prefetch(fb->color + 4 * b, 1);
+        }
     for (int y = tri->box.y0; y < tri->box.y1; y++) {
         if (t->band_count > 1 && (y / HGL_BAND_ROWS) % t->band_count != t->band_index) {
             y = (y / HGL_BAND_ROWS + 1) * HGL_BAND_ROWS - 1; /* to the next band */
@@ -357,9 +371,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         const double rq = tex ? t->p->Q[1] * py + t->p->Q[2] : 0.0;
         struct span_cache cache = {.seg = -1};
         int xs = tri->box.x0, xe = tri->box.x1;
-        if (!narrow_span(tri->e[0][0], r0, tri->band[0], &xs, &xe) ||
-            !narrow_span(tri->e[1][0], r1, tri->band[1], &xs, &xe) ||
-            !narrow_span(tri->e[2][0], r2, tri->band[2], &xs, &xe))
+        /* (a box a few pixels wide is tested whole: cheaper than the three
+         * divisions of narrowing it) */
+        if (xe - xs > 12 && (!narrow_span(tri->e[0][0], r0, tri->band[0], &xs, &xe) ||
+                             !narrow_span(tri->e[1][0], r1, tri->band[1], &xs, &xe) ||
+                             !narrow_span(tri->e[2][0], r2, tri->band[2], &xs, &xe)))
             continue;
         const size_t row = (size_t)y * (size_t)fb->width;
         ca.r[0] = r0;
@@ -444,11 +460,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             }
 
             if (fk) {
-                uint8_t *out = fb->color + 4 * (row + (size_t)x0);
-                if (short_span)
-                    hgl_ftex_c(&fa, x0, n, cov, out);
-                else
-                    K->ftex(&fa, x0, n, cov, out);
+                /* (a vector of eight lanes does even a short span at once) */
+                K->ftex(&fa, x0, n, cov, fb->color + 4 * (row + (size_t)x0));
                 continue;
             }
 
