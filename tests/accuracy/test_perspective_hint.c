@@ -30,8 +30,11 @@
 #define MAX_TEXEL_ERR 1
 #define MIN_PSNR 50.0
 
+/* filter GL_LINEAR_MIPMAP_LINEAR: mipmapped noise (below), GL_MODULATE
+ * of smooth vertex colors. */
 static void render(GLenum hint, GLenum filter, unsigned char *out)
 {
+    const int mip = filter == GL_LINEAR_MIPMAP_LINEAR;
     static unsigned char buf[W * H * 4];
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     assert_non_null(c);
@@ -46,10 +49,27 @@ static void render(GLenum hint, GLenum filter, unsigned char *out)
             p[2] = 128;
             p[3] = 255;
         }
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, TEX, TEX, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    /* with mipmaps: noise in every level (so that any error in the
+     * coordinates, the level of detail or the blend shows), each level
+     * tinted differently */
+    unsigned seed = 12345u;
+    for (int lv = 0, size = TEX; mip && size >= 1; lv++, size /= 2) {
+        for (int j = 0; j < size; j++)
+            for (int i = 0; i < size; i++) {
+                unsigned char *p = tex + 4 * (j * size + i);
+                for (int k = 0; k < 4; k++) {
+                    seed = seed * 1664525u + 1013904223u;
+                    p[k] = (unsigned char)(seed >> 24);
+                }
+                p[2] = (unsigned char)(p[2] / 2 + 12 * lv);
+            }
+        glTexImage2D(GL_TEXTURE_2D, lv, GL_RGBA, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    }
+    if (!mip)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, TEX, TEX, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)filter);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)filter);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mip ? GL_LINEAR : (GLint)filter);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mip ? GL_MODULATE : GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
     glClearColor(0, 0, 0, 0);
@@ -66,8 +86,13 @@ static void render(GLenum hint, GLenum filter, unsigned char *out)
     /* A floor from z = -0.2 to z = -60: one texture across, so that texel
      * coordinates stay below 256 and decode without wrapping. */
     glBegin(GL_QUADS);
+    glColor3f(1.0f, 1.0f, 1.0f);
     glTexCoord2f(0.0f, 0.0f); glVertex3f(-4.0f, -1.0f, -0.2f);
+    if (mip)
+        glColor3f(1.0f, 0.3f, 0.6f);
     glTexCoord2f(0.999f, 0.0f); glVertex3f(4.0f, -1.0f, -0.2f);
+    if (mip)
+        glColor3f(0.2f, 0.9f, 0.5f);
     glTexCoord2f(0.999f, 0.999f); glVertex3f(4.0f, -1.0f, -60.0f);
     glTexCoord2f(0.0f, 0.999f); glVertex3f(-4.0f, -1.0f, -60.0f);
     glEnd();
@@ -124,11 +149,43 @@ static void test_fastest_psnr(void **state)
     assert_true(psnr > MIN_PSNR);
 }
 
+/* Trilinear filtering of a mipmapped texture, modulated by smooth colors
+ * (the benchmark's textured scenes): level of detail and level blending
+ * in float too.  Continuous in every quantity, so the float stage may be
+ * off by a step here and there, never by more than MAX_TRILINEAR_ERR. */
+#define MAX_TRILINEAR_ERR 2
+#define MIN_TRILINEAR_PSNR 55.0
+static void test_fastest_trilinear(void **state)
+{
+    (void)state;
+    static unsigned char nicest[W * H * 4], fastest[W * H * 4];
+    render(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, nicest);
+    render(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, fastest);
+    double se = 0.0;
+    int off = 0, worst = 0, drawn = 0;
+    for (int i = 0; i < W * H * 4; i++) {
+        const int d = abs((int)nicest[i] - (int)fastest[i]);
+        se += (double)d * d;
+        off += d > 1;
+        worst = d > worst ? d : worst;
+        drawn += nicest[i] != 0;
+    }
+    const double mse = se / (W * H * 4);
+    const double psnr = mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : INFINITY;
+    printf("GL_FASTEST, LINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
+           "%.3f%% of channels off by more than 1, worst %d\n",
+           psnr, 100.0 * off / (W * H * 4), worst);
+    assert_true(drawn > W * H);
+    assert_true(psnr > MIN_TRILINEAR_PSNR);
+    assert_true(worst <= MAX_TRILINEAR_ERR);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fastest_texel_error),
         cmocka_unit_test(test_fastest_psnr),
+        cmocka_unit_test(test_fastest_trilinear),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
