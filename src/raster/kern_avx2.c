@@ -376,36 +376,62 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         __m256 l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
         l = _mm256_max_ps(l, _mm256_set1_ps(c.lmin));
         l = _mm256_min_ps(l, _mm256_set1_ps(c.lmax));
-        /* the levels, lane by lane; one vector when the lanes agree */
-        float lam[8];
-        _mm256_storeu_ps(lam, l);
-        struct hgl_ftex_levels lv[8];
-        bool same = true;
-        int first = -1;
-        for (int j = 0; j < 8; j++) {
-            if (!cv[j])
-                continue;
-            lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
-            if (first < 0)
-                first = j;
-            else if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb || lv[j].lin != lv[first].lin)
-                same = false;
+        /* The levels: hgl_ftex_choose's answer for the whole vector when
+         * every active lane magnifies, or (*_MIPMAP_LINEAR) every active
+         * lane blends the same two levels; else lane by lane, and one
+         * vector only when the lanes agree. */
+        const int am = _mm256_movemask_ps(_mm256_castsi256_ps(act));
+        const __m256 fl = _mm256_floor_ps(l);
+        __m256 fv = _mm256_setzero_ps();
+        struct hgl_ftex_levels L;
+        if ((_mm256_movemask_ps(_mm256_cmp_ps(l, _mm256_set1_ps(c.cmag), _CMP_GT_OQ)) & am) == 0) {
+            L = (struct hgl_ftex_levels){sm->base_level, sm->base_level, 0.0f,
+                                         sm->mag_filter == HGL_FILTER_LINEAR};
+        } else {
+            float lam[8], fls[8];
+            _mm256_storeu_ps(lam, l);
+            _mm256_storeu_ps(fls, fl);
+            const int first = __builtin_ctz((unsigned)am);
+            const bool mipl = sm->min_filter == HGL_FILTER_NEAREST_MIPMAP_LINEAR ||
+                              sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+            const __m256 above = _mm256_and_ps(
+                _mm256_cmp_ps(l, _mm256_set1_ps(c.cmag), _CMP_GT_OQ),
+                _mm256_cmp_ps(l, _mm256_set1_ps((float)(sm->max_level - sm->base_level)), _CMP_LT_OQ));
+            const __m256 samefl = _mm256_cmp_ps(fl, _mm256_set1_ps(fls[first]), _CMP_EQ_OQ);
+            if (mipl && (_mm256_movemask_ps(_mm256_and_ps(above, samefl)) & am) == am) {
+                const int d = sm->base_level + (int)fls[first];
+                L = (struct hgl_ftex_levels){d, d + 1, 0.0f,
+                                             sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
+                fv = _mm256_sub_ps(l, fl);
+            } else {
+                struct hgl_ftex_levels lv[8];
+                bool same = true;
+                for (int j = 0; j < 8; j++) {
+                    if (!cv[j])
+                        continue;
+                    lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
+                    if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb ||
+                        lv[j].lin != lv[first].lin)
+                        same = false;
+                }
+                if (!same) {
+                    for (int j = 0; j < 8; j++)
+                        if (cv[j])
+                            hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+                    continue;
+                }
+                L = lv[first];
+                float fr[8] = {0};
+                for (int j = 0; j < 8; j++)
+                    if (cv[j])
+                        fr[j] = lv[j].f;
+                fv = _mm256_loadu_ps(fr);
+            }
         }
-        if (!same) {
-            for (int j = 0; j < 8; j++)
-                if (cv[j])
-                    hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
-            continue;
-        }
-        const struct hgl_ftex_levels L = lv[first];
         __m256 T[4];
         ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, T);
         if (L.la != L.lb) {
-            float fr[8] = {0};
-            for (int j = 0; j < 8; j++)
-                if (cv[j])
-                    fr[j] = lv[j].f;
-            const __m256 fv = _mm256_loadu_ps(fr), nf = _mm256_sub_ps(one, fv);
+            const __m256 nf = _mm256_sub_ps(one, fv);
             __m256 U[4];
             ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, U);
             for (int k = 0; k < 4; k++)
