@@ -128,25 +128,39 @@ static void test_fastest_texel_error(void **state)
     assert_true(worst <= MAX_TEXEL_ERR);
 }
 
+/* The two images' difference: PSNR, channels off by more than 1, the
+ * largest difference, channels drawn (nonzero in a). */
+struct diff {
+    double psnr;
+    int off, worst, drawn;
+};
+static struct diff compare(const unsigned char *a, const unsigned char *b)
+{
+    double se = 0.0;
+    struct diff r = {0.0, 0, 0, 0};
+    for (int i = 0; i < W * H * 4; i++) {
+        const int d = abs((int)a[i] - (int)b[i]);
+        se += (double)d * d;
+        r.off += d > 1;
+        r.worst = d > r.worst ? d : r.worst;
+        r.drawn += a[i] != 0;
+    }
+    const double mse = se / (W * H * 4);
+    r.psnr = mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : INFINITY;
+    return r;
+}
+
 static void test_fastest_psnr(void **state)
 {
     (void)state;
     static unsigned char nicest[W * H * 4], fastest[W * H * 4];
     render(GL_NICEST, GL_LINEAR, nicest);
     render(GL_FASTEST, GL_LINEAR, fastest);
-    double se = 0.0;
-    int off = 0;
-    for (int i = 0; i < W * H * 4; i++) {
-        double d = (double)nicest[i] - fastest[i];
-        se += d * d;
-        off += fabs(d) > 1.0;
-    }
-    double mse = se / (W * H * 4);
-    double psnr = mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : INFINITY;
+    const struct diff d = compare(nicest, fastest);
     printf("GL_FASTEST, LINEAR: PSNR %.1f dB against GL_NICEST, %.2f%% of channels off by more "
            "than 1\n",
-           psnr, 100.0 * off / (W * H * 4));
-    assert_true(psnr > MIN_PSNR);
+           d.psnr, 100.0 * d.off / (W * H * 4));
+    assert_true(d.psnr > MIN_PSNR);
 }
 
 /* Trilinear filtering of a mipmapped texture, modulated by smooth colors
@@ -161,23 +175,13 @@ static void test_fastest_trilinear(void **state)
     static unsigned char nicest[W * H * 4], fastest[W * H * 4];
     render(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, nicest);
     render(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, fastest);
-    double se = 0.0;
-    int off = 0, worst = 0, drawn = 0;
-    for (int i = 0; i < W * H * 4; i++) {
-        const int d = abs((int)nicest[i] - (int)fastest[i]);
-        se += (double)d * d;
-        off += d > 1;
-        worst = d > worst ? d : worst;
-        drawn += nicest[i] != 0;
-    }
-    const double mse = se / (W * H * 4);
-    const double psnr = mse > 0 ? 10.0 * log10(255.0 * 255.0 / mse) : INFINITY;
+    const struct diff d = compare(nicest, fastest);
     printf("GL_FASTEST, LINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
            "%.3f%% of channels off by more than 1, worst %d\n",
-           psnr, 100.0 * off / (W * H * 4), worst);
-    assert_true(drawn > W * H);
-    assert_true(psnr > MIN_TRILINEAR_PSNR);
-    assert_true(worst <= MAX_TRILINEAR_ERR);
+           d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
+    assert_true(d.drawn > W * H);
+    assert_true(d.psnr > MIN_TRILINEAR_PSNR);
+    assert_true(d.worst <= MAX_TRILINEAR_ERR);
 }
 
 int main(void)

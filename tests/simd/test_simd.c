@@ -502,6 +502,19 @@ static void quads(void)
     glEnd();
 }
 
+/* Texturing on, with the perspective hint, seen in perspective tilted by
+ * `tilt` degrees. */
+static void textured_view(GLenum hint, float tilt)
+{
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
+    glEnable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(0, 0, -1.5f);
+    glRotatef(tilt, 1, 0, 0);
+}
+
 /* Scene k: returns after drawing (state left set; the caller resets). */
 static void scene(int k)
 {
@@ -516,13 +529,7 @@ static void scene(int k)
         break;
     case 1: /* textured, perspective, nicest */
     case 2: /* the same, fastest */
-        glHint(GL_PERSPECTIVE_CORRECTION_HINT, k == 1 ? GL_NICEST : GL_FASTEST);
-        glEnable(GL_TEXTURE_2D);
-        glMatrixMode(GL_PROJECTION);
-        glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
-        glMatrixMode(GL_MODELVIEW);
-        glTranslatef(0, 0, -1.5f);
-        glRotatef(60.0f, 1, 0, 0);
+        textured_view(k == 1 ? GL_NICEST : GL_FASTEST, 60.0f);
         random_tris(2, 200, 0.9f, false);
         quads();
         break;
@@ -578,13 +585,7 @@ static void scene(int k)
     case 8: { /* GL_FASTEST's float texture stage with other filters, flat, REPLACE */
         static const GLint mins[4] = {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
                                       GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR};
-        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
-        glEnable(GL_TEXTURE_2D);
-        glMatrixMode(GL_PROJECTION);
-        glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
-        glMatrixMode(GL_MODELVIEW);
-        glTranslatef(0, 0, -1.5f);
-        glRotatef(70.0f, 1, 0, 0);
+        textured_view(GL_FASTEST, 70.0f);
         for (int m = 0; m < 4; m++) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mins[m]);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, m % 2 ? GL_LINEAR : GL_NEAREST);
