@@ -360,7 +360,7 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
             continue;
         const __m256i act = _mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)cv)),
                                                _mm256_setzero_si256());
-        const __m256 fi = _mm256_add_ps(_mm256_set1_ps((float)i), lanes);
+        const __m256 fi = _mm256_add_ps(_mm256_set1_ps((float)(c.off + i)), lanes);
         /* hgl_ftex_coords */
         const __m256 sp = _mm256_add_ps(_mm256_set1_ps(c.sp), _mm256_mul_ps(S0, fi));
         const __m256 tp = _mm256_add_ps(_mm256_set1_ps(c.tp), _mm256_mul_ps(T0, fi));

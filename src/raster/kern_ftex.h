@@ -8,9 +8,10 @@
  *
  * What it computes is the exact path's texturing (tri.c tex_exact and
  * fragment/texture.c) with floats where that path has doubles:
- *  - the texture planes S, T, Q are evaluated in double at the chunk's
- *    first pixel and scaled by 1/Q there, so that per pixel only a short
- *    step i (0 <= i < HGL_CHUNK) is taken in float: s = (S + S_x i) / (Q +
+ *  - the texture planes S, T, Q are evaluated in double at the first
+ *    pixel of the chunk's aligned group of HGL_CHUNK pixels and scaled by
+ *    1/Q there, so that per pixel only a short step i (0 <= i <
+ *    HGL_CHUNK) is taken in float: s = (S + S_x i) / (Q +
  *    Q_x i) keeps a relative error of a few float ulps however large the
  *    triangle's coordinates;
  *  - the level of detail from the same exact derivatives, with a log2 of
@@ -34,6 +35,7 @@
 
 /* A chunk's starting values, in float (see hgl_ftex_setup). */
 struct hgl_ftex_chunk {
+    int off;                  /* the chunk's first pixel, from the group's */
     float sp, tp, qp;         /* the planes at the first pixel, over q there */
     float S0, S1, T0, T1, Q0, Q1; /* their x and y steps, over the same q */
     float e[3], a[3];         /* edges at the first pixel and x steps, over their sum */
@@ -58,9 +60,15 @@ static inline double hgl_ftex_scale(double v)
     return v != 0.0 && isfinite(v) && isfinite(1.0 / v) ? 1.0 / v : 1.0;
 }
 
+/* The starting values are those of the first pixel of the aligned group of
+ * HGL_CHUNK pixels that holds x0 (kernels.h: a chunk never leaves its
+ * group), so that a pixel's value does not depend on where the chunk
+ * starts: on how a row was cut into chunks, spans or tiles. */
 static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct hgl_ftex_chunk *c)
 {
-    const double px = x0 + 0.5;
+    const int base = x0 & ~(HGL_CHUNK - 1);
+    c->off = x0 - base;
+    const double px = base + 0.5;
     const double sp = f->S[0] * px + f->rs, tp = f->T[0] * px + f->rt, qp = f->Q[0] * px + f->rq;
     const double nq = hgl_ftex_scale(qp);
     c->sp = hgl_ftex_narrow(sp * nq);
@@ -240,11 +248,11 @@ static inline void hgl_ftex_finish(const struct hgl_ftex_args *f, const struct h
     }
 }
 
-/* The whole stage at step i of the chunk. */
+/* The whole stage at pixel i of the chunk. */
 static inline void hgl_ftex_pixel(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
                                   int i, uint8_t *out)
 {
-    const float fi = (float)i;
+    const float fi = (float)(c->off + i);
     float s, t, lambda;
     hgl_ftex_coords(c, fi, &s, &t, &lambda);
     const struct hgl_ftex_levels lv = hgl_ftex_choose(f->sm, c, lambda);

@@ -302,7 +302,7 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
         memcpy(&c4, cv, 4);
         if (!c4)
             continue;
-        const __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), lanes);
+        const __m128 fi = _mm_add_ps(_mm_set1_ps((float)(c.off + i)), lanes);
         /* hgl_ftex_coords */
         const __m128 sp = _mm_add_ps(_mm_set1_ps(c.sp), _mm_mul_ps(S0, fi));
         const __m128 tp = _mm_add_ps(_mm_set1_ps(c.tp), _mm_mul_ps(T0, fi));

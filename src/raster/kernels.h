@@ -67,7 +67,8 @@ typedef void (*hgl_trilinear_fn)(const struct hgl_teximage *a, const struct hgl_
                                  double s, double t, double f, double out[4]);
 
 /* The single-precision textured stage of GL_FASTEST (see kern_ftex.h): the
- * pixels with cov[i] == 1 among x0 .. x0 + n - 1 of one row, textured
+ * pixels with cov[i] == 1 among x0 .. x0 + n - 1 of one row (all in one
+ * aligned group: x0 / HGL_CHUNK == (x0 + n - 1) / HGL_CHUNK), textured
  * from a 2D sampler whose levels all repeat and have power-of-two sides
  * without a border, the texture environment MODULATE (or REPLACE of an RGBA
  * texture), written to rgba + 4 * i with nothing after it.  The planes and

@@ -396,8 +396,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             fa.r[2] = r2;
         }
 
-        for (int x0 = xs; x0 < xe; x0 += HGL_CHUNK) {
-            const int n = xe - x0 < HGL_CHUNK ? xe - x0 : HGL_CHUNK;
+        /* chunks are aligned groups of HGL_CHUNK pixels (the first and last
+         * ones cut to the span) */
+        for (int x0 = xs, n = 0; x0 < xe; x0 += n) {
+            const int end = (x0 & ~(HGL_CHUNK - 1)) + HGL_CHUNK;
+            n = (xe < end ? xe : end) - x0;
             /* (short spans are mostly not covered at all: coverage first, so
              * that their depth values are not even read) */
             if (zk && n >= 16 && chunk_hidden(&da, K, x0, n, fb->depth + row))

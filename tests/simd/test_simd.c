@@ -226,7 +226,9 @@ static void check_ftex(const struct hgl_kernels *k)
         const struct hgl_sampler sm = ftex_sampler(texels);
         struct hgl_ftex_args a;
         ftex_random_args(&a, &sm);
-        const int x0 = (int)(next() % 1000), n = 1 + (int)(next() % HGL_CHUNK);
+        /* a chunk within its aligned group (kernels.h) */
+        const int x0 = (int)(next() % 1000), room = HGL_CHUNK - x0 % HGL_CHUNK;
+        const int n = 1 + (int)(next() % (unsigned)room);
         uint8_t cov[HGL_CHUNK], want[HGL_CHUNK * 4], got[HGL_CHUNK * 4];
         for (int i = 0; i < n; i++)
             cov[i] = next() % 4 != 0;
@@ -234,6 +236,14 @@ static void check_ftex(const struct hgl_kernels *k)
         memset(got, 0x5a, sizeof got);
         hgl_kernels_c.ftex(&a, x0, n, cov, want);
         k->ftex(&a, x0, n, cov, got);
+        assert_memory_equal(want, got, sizeof want);
+        /* a pixel's value does not depend on where its chunk starts: the
+         * same pixels in pieces (as other spans, tiles or threads cut them) */
+        memset(got, 0x5a, sizeof got);
+        for (int i = 0, len; i < n; i += len) {
+            len = 1 + (int)(next() % (unsigned)(n - i));
+            k->ftex(&a, x0 + i, len, cov + i, got + 4 * i);
+        }
         assert_memory_equal(want, got, sizeof want);
     }
 }
@@ -281,7 +291,7 @@ static void test_c_ftex_formula(void **state)
             a.d1[k] = (float)(urand() - a.c0[k]);
             a.d2[k] = (float)(urand() - a.c0[k]);
         }
-        const int x0 = (int)(next() % 600);
+        const int x0 = HGL_CHUNK * (int)(next() % 10);
         uint8_t cov[HGL_CHUNK], out[HGL_CHUNK * 4];
         memset(cov, 1, sizeof cov);
         hgl_kernels_c.ftex(&a, x0, HGL_CHUNK, cov, out);
