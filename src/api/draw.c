@@ -238,14 +238,16 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 }
 
 /* Triangles go through in batches: the assembler's index triples are
- * collected, then every thread runs through the whole batch in order,
- * finds the rows of each triangle's box (a small part of setup), and sets
- * up and rasterizes only the triangles that meet its own bands of rows, in
- * those rows.  So setup is shared out with the pixels, with no wait between
- * the two; a triangle over several threads' bands is set up by each of them,
- * identically.  Every pixel is written by one thread, in primitive order,
- * with the same arithmetic as with one thread: the image is bit-identical
- * whatever the thread count. */
+ * collected, then the threads rasterize the batch in two steps.  First each
+ * bins a contiguous share of the batch: it finds the rows of each triangle's
+ * box (a small part of setup) and notes, for every thread, whether the
+ * triangle meets that thread's bands of rows.  After a barrier each thread
+ * runs through the whole batch in order and sets up and rasterizes only the
+ * triangles noted for it, in its rows.  So the binning is done once, and
+ * setup is shared out with the pixels; a triangle over several threads'
+ * bands is set up by each of them, identically.  Every pixel is written by
+ * one thread, in primitive order, with the same arithmetic as with one
+ * thread: the image is bit-identical whatever the thread count. */
 #define BATCH 8192
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
@@ -262,29 +264,36 @@ struct draw_job {
 
 static struct hgl_pool *pool(struct hgl_context *ctx)
 {
-    if (ctx->pool_threads == 0) {
-        ctx->pool_threads = hgl_pool_default_threads();
-        ctx->pool = hgl_pool_create(ctx->pool_threads);
-        ctx->pool_threads = hgl_pool_threads(ctx->pool);
-    }
-    return ctx->pool;
-}
-
-static void range(size_t n, int index, int count, size_t *lo, size_t *hi)
-{
-    *lo = n * (size_t)index / (size_t)count;
-    *hi = n * (size_t)(index + 1) / (size_t)count;
+    return hgl_pool_get(&ctx->pool, &ctx->pool_threads);
 }
 
 static void transform_job(void *arg, int index, int count)
 {
     const struct draw_job *j = arg;
     size_t lo, hi;
-    range(j->n, index, count, &lo, &hi);
+    hgl_pool_range(j->n, index, count, &lo, &hi);
     for (size_t i = lo; i < hi; i++) {
         const struct hgl_vertex *v = &j->v[i];
         struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
         hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
+    }
+}
+
+/* The binning step of thread index of count: for each triangle t of its
+ * share of the batch, ctx->batch_ok[k * BATCH + t] says whether t meets
+ * the bands of thread k (false also when its rows show it draws nothing). */
+static void bin_triangles(const struct draw_job *j, int index, int count)
+{
+    struct hgl_context *ctx = j->ctx;
+    const struct hgl_rvertex *rv = ctx->rverts;
+    size_t lo, hi;
+    hgl_pool_range(j->ntris, index, count, &lo, &hi);
+    for (size_t t = lo; t < hi; t++) {
+        const size_t *i = ctx->batch_idx[t];
+        int y0, y1;
+        bool rows = hgl_triangle_rows(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &y0, &y1);
+        for (int k = 0; k < count; k++)
+            ctx->batch_ok[(size_t)k * BATCH + t] = rows && hgl_rows_meet_band(y0, y1, count, k);
     }
 }
 
@@ -293,12 +302,16 @@ static void raster_job(void *arg, int index, int count)
     const struct draw_job *j = arg;
     struct hgl_context *ctx = j->ctx;
     const struct hgl_rvertex *rv = ctx->rverts;
+    const bool *mine = NULL; /* one thread: every triangle */
+    if (count > 1) {
+        bin_triangles(j, index, count);
+        hgl_pool_barrier(ctx->pool);
+        mine = ctx->batch_ok + (size_t)index * BATCH;
+    }
     struct hgl_prepared p;
     for (size_t t = 0; t < j->ntris; t++) {
         const size_t *i = ctx->batch_idx[t];
-        int y0, y1;
-        if (count > 1 && (!hgl_triangle_rows(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &y0, &y1) ||
-                          !hgl_rows_meet_band(y0, y1, count, index)))
+        if (mine && !mine[t])
             continue; /* nothing in this thread's rows */
         if (!hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &p) ||
             !hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], &p))
@@ -329,10 +342,12 @@ static void flush_batch(struct draw_job *j)
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
-    if (pl && !small_batch(j))
+    if (pl && !ctx->batch_ok) /* the bins: allocated once, BATCH per thread */
+        ctx->batch_ok = malloc((size_t)ctx->pool_threads * BATCH * sizeof *ctx->batch_ok);
+    if (pl && ctx->batch_ok && !small_batch(j))
         hgl_pool_run(pl, raster_job, j);
     else
-        raster_job(j, 0, 1);
+        raster_job(j, 0, 1); /* (also if the bins could not be allocated) */
     j->ntris = 0;
 }
 
@@ -494,7 +509,7 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
         ctx->rverts = p;
         ctx->cap_rverts = n;
     }
-    if (!ctx->batch_idx) { /* (ctx->batch and ctx->batch_ok are no longer used) */
+    if (!ctx->batch_idx) { /* (ctx->batch is no longer used; batch_ok holds the bins) */
         ctx->batch_idx = malloc(BATCH * sizeof *ctx->batch_idx);
         if (!ctx->batch_idx) {
             hgl_error(ctx, GL_OUT_OF_MEMORY);

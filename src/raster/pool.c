@@ -1,7 +1,8 @@
 /*
  * The context's worker threads (see pool.h).  A generation counter under
  * one mutex hands out work; the caller waits on a second condition for the
- * workers to finish.  Nothing is allocated per run.
+ * workers to finish, and a barrier inside a run is a third condition with
+ * its own generation.  Nothing is allocated per run.
  */
 #include "pool.h"
 
@@ -16,9 +17,11 @@ struct hgl_pool {
     int threads;
     pthread_t tid[MAX_THREADS];
     pthread_mutex_t lock;
-    pthread_cond_t work, done;
+    pthread_cond_t work, done, barrier;
     unsigned generation;
     int pending;                /* workers still running the current job */
+    unsigned barrier_generation;
+    int barrier_waiting;        /* threads at the barrier of this generation */
     bool quit;
     void (*fn)(void *arg, int index, int count);
     void *arg;
@@ -78,6 +81,7 @@ struct hgl_pool *hgl_pool_create(int threads)
     pthread_mutex_init(&pool->lock, NULL);
     pthread_cond_init(&pool->work, NULL);
     pthread_cond_init(&pool->done, NULL);
+    pthread_cond_init(&pool->barrier, NULL);
     for (int i = 1; i < pool->threads; i++) {
         struct worker_start *ws = malloc(sizeof *ws);
         if (ws) {
@@ -109,6 +113,7 @@ void hgl_pool_destroy(struct hgl_pool *pool)
         pthread_join(pool->tid[i], NULL);
     pthread_cond_destroy(&pool->work);
     pthread_cond_destroy(&pool->done);
+    pthread_cond_destroy(&pool->barrier);
     pthread_mutex_destroy(&pool->lock);
     free(pool);
 }
@@ -116,6 +121,15 @@ void hgl_pool_destroy(struct hgl_pool *pool)
 int hgl_pool_threads(const struct hgl_pool *pool)
 {
     return pool ? pool->threads : 1;
+}
+
+struct hgl_pool *hgl_pool_get(struct hgl_pool **pool, int *threads)
+{
+    if (*threads == 0) {
+        *pool = hgl_pool_create(hgl_pool_default_threads());
+        *threads = hgl_pool_threads(*pool);
+    }
+    return *pool;
 }
 
 void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int count), void *arg)
@@ -135,5 +149,22 @@ void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int co
     pthread_mutex_lock(&pool->lock);
     while (pool->pending > 0)
         pthread_cond_wait(&pool->done, &pool->lock);
+    pthread_mutex_unlock(&pool->lock);
+}
+
+void hgl_pool_barrier(struct hgl_pool *pool)
+{
+    if (!pool)
+        return;
+    pthread_mutex_lock(&pool->lock);
+    unsigned generation = pool->barrier_generation;
+    if (++pool->barrier_waiting == pool->threads) {
+        pool->barrier_waiting = 0;
+        pool->barrier_generation++;
+        pthread_cond_broadcast(&pool->barrier);
+    } else {
+        while (pool->barrier_generation == generation)
+            pthread_cond_wait(&pool->barrier, &pool->lock);
+    }
     pthread_mutex_unlock(&pool->lock);
 }

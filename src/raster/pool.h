@@ -6,6 +6,8 @@
 #ifndef HGL_RASTER_POOL_H
 #define HGL_RASTER_POOL_H
 
+#include <stddef.h>
+
 struct hgl_pool;
 
 /* The thread count HGL_NUM_THREADS asks for (1..64), else the number of
@@ -18,7 +20,25 @@ struct hgl_pool *hgl_pool_create(int threads);
 void hgl_pool_destroy(struct hgl_pool *pool);
 int hgl_pool_threads(const struct hgl_pool *pool);
 
+/* The pool kept in *pool, started at the first call with the default thread
+ * count; *threads is 0 until then, and after it the count that did start
+ * (1 with no pool).  Every user of one context's pool goes through this. */
+struct hgl_pool *hgl_pool_get(struct hgl_pool **pool, int *threads);
+
 /* fn(arg, i, n) on every thread i of n (the caller is thread 0), then wait. */
 void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int count), void *arg);
+
+/* Inside fn of hgl_pool_run: wait until every thread of the run has come
+ * here, so that what each wrote before is seen by all after.  Every thread
+ * must call it as often as the others; with no pool (NULL) it returns. */
+void hgl_pool_barrier(struct hgl_pool *pool);
+
+/* Thread index's share [*lo, *hi) of n items split in count contiguous
+ * ranges, in order. */
+static inline void hgl_pool_range(size_t n, int index, int count, size_t *lo, size_t *hi)
+{
+    *lo = n * (size_t)index / (size_t)count;
+    *hi = n * (size_t)(index + 1) / (size_t)count;
+}
 
 #endif
