@@ -12,6 +12,7 @@
 #include "api/api.h"
 #include "api/dlist.h"
 #include "math/convert.h"
+#include "raster/pool.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -65,7 +66,7 @@ static float fetch_color(GLenum type, const void *p, int k)
     }
 }
 
-static void array_color(struct hgl_context *ctx, size_t i, float out[4])
+static void array_color(const struct hgl_context *ctx, size_t i, float out[4])
 {
     const struct hgl_array *a = &ctx->color_array;
     const void *p = element(a, i);
@@ -74,7 +75,7 @@ static void array_color(struct hgl_context *ctx, size_t i, float out[4])
         out[k] = fetch_color(a->type, p, k);
 }
 
-static void array_texcoord(struct hgl_context *ctx, size_t i, float out[4])
+static void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4])
 {
     const struct hgl_array *a = &ctx->texcoord_array;
     const void *p = element(a, i);
@@ -84,7 +85,7 @@ static void array_texcoord(struct hgl_context *ctx, size_t i, float out[4])
         out[k] = hgl_to_float(fetch_raw(a->type, p, k));
 }
 
-static void array_normal(struct hgl_context *ctx, size_t i, float out[3])
+static void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
 {
     const struct hgl_array *a = &ctx->normal_array;
     const void *p = element(a, i);
@@ -111,7 +112,7 @@ static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], 
         ctx->current_index = hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
 }
 
-static void array_position(struct hgl_context *ctx, size_t i, double out[4])
+static void array_position(const struct hgl_context *ctx, size_t i, double out[4])
 {
     const struct hgl_array *a = &ctx->vertex_array;
     const void *p = element(a, i);
@@ -368,6 +369,80 @@ GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     *params = (GLvoid *)a->ptr;
 }
 
+/* Element i of a draw as its vertex: the position, and the elements of the
+ * other enabled arrays over the current attributes (spec 2.8, ArrayElement).
+ * The context is only read, so threads can gather at once: the edge flag an
+ * element gives is its vertex's alone (the current edge flag after a draw is
+ * what it was before), and the current index is left to the caller. */
+static void gather_element(const struct hgl_context *ctx, size_t i, struct hgl_vertex *v)
+{
+    array_position(ctx, i, v->obj);
+    memcpy(v->color, ctx->current_color, sizeof v->color);
+    memcpy(v->texcoord, ctx->current_texcoord, sizeof v->texcoord);
+    memcpy(v->normal, ctx->current_normal, sizeof v->normal);
+    if (ctx->color_array.enabled)
+        array_color(ctx, i, v->color);
+    if (ctx->texcoord_array.enabled)
+        array_texcoord(ctx, i, v->texcoord);
+    if (ctx->normal_array.enabled)
+        array_normal(ctx, i, v->normal);
+    if (ctx->edge_flag_array.enabled)
+        v->edge_flag = *(const GLboolean *)element(&ctx->edge_flag_array, i) != GL_FALSE;
+    else
+        v->edge_flag = ctx->current_edge_flag != GL_FALSE;
+}
+
+/* Fewer elements are gathered on the calling thread alone. */
+#define GATHER_PARALLEL_MIN 1024
+
+struct gather_job {
+    struct hgl_context *ctx;
+    size_t count, first;
+    const void *indices;
+    GLenum itype;
+    uint32_t *slot;     /* glDrawElements' slot of each index's first use, or NULL */
+};
+
+/* Thread index of count gathers its share of the elements into ctx->verts.
+ * With the vertex cache (slot) an index's first use is made and its repeats
+ * copied from it.  Alone, the thread fills in the slots as it goes and copies
+ * each repeat at once; in company, the slots were all filled in beforehand
+ * (so they are only read), the first uses are made, and after a barrier each
+ * thread copies the repeats of its share, whose first uses may be anyone's. */
+static void gather_job(void *arg, int index, int count)
+{
+    const struct gather_job *g = arg;
+    struct hgl_context *ctx = g->ctx;
+    uint32_t *slot = g->slot;
+    size_t lo, hi;
+    hgl_pool_range(g->count, index, count, &lo, &hi);
+    for (size_t k = lo; k < hi; k++) {
+        size_t i = draw_element(g->indices, g->itype, g->first, k);
+        struct hgl_vertex *v = &ctx->verts[k];
+        if (slot) {
+            if (slot[i] == UINT32_MAX)
+                slot[i] = (uint32_t)k; /* (alone: a first use) */
+            if (slot[i] != k) {
+                if (count == 1)
+                    *v = ctx->verts[slot[i]];
+                continue;
+            }
+        }
+        gather_element(ctx, i, v);
+        /* lighting (which tracks the color material through the context) is
+         * done alone; without it this only copies the color */
+        hgl_finish_vertex(ctx, v);
+    }
+    if (!slot || count == 1)
+        return;
+    hgl_pool_barrier(ctx->pool);
+    for (size_t k = lo; k < hi; k++) {
+        size_t i = draw_element(g->indices, g->itype, g->first, k);
+        if (slot[i] != k)
+            ctx->verts[k] = ctx->verts[slot[i]];
+    }
+}
+
 /* Gather elements idx(0..count-1) into the vertex buffer and draw. */
 static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
                           const void *indices, GLenum itype, size_t first)
@@ -383,6 +458,11 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         ctx->verts = p;
         ctx->cap_verts = count;
     }
+    /* Lighting changes the context as it goes (the color material, a cached
+     * matrix): the elements are gathered in parallel only without it. */
+    struct hgl_pool *pool = NULL;
+    if (count >= GATHER_PARALLEL_MIN && !ctx->lighting_enabled)
+        pool = hgl_pool_get(&ctx->pool, &ctx->pool_threads);
     /* glDrawElements names most vertices several times (a mesh's about six):
      * each index's vertex, lighting included, is made once and copied for
      * its repeats.  A vertex depends only on its own elements (color
@@ -410,25 +490,20 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
             }
         }
     }
-    for (size_t k = 0; k < count; k++) {
-        size_t i = draw_element(indices, itype, first, k);
-        struct hgl_vertex *v = &ctx->verts[k];
-        if (slot) {
-            if (slot[i] != UINT32_MAX) {
-                *v = ctx->verts[slot[i]];
-                continue;
-            }
-            slot[i] = (uint32_t)k;
+    if (slot && pool) { /* the first uses, for the threads to read */
+        for (size_t k = 0; k < count; k++) {
+            size_t i = draw_element(indices, itype, 0, k);
+            if (slot[i] == UINT32_MAX)
+                slot[i] = (uint32_t)k;
         }
-        array_position(ctx, i, v->obj);
-        memcpy(v->color, ctx->current_color, sizeof v->color);
-        memcpy(v->texcoord, ctx->current_texcoord, sizeof v->texcoord);
-        memcpy(v->normal, ctx->current_normal, sizeof v->normal);
-        GLboolean saved_flag = ctx->current_edge_flag;
-        array_attributes(ctx, i, v->color, v->texcoord, v->normal);
-        v->edge_flag = ctx->current_edge_flag != GL_FALSE;
-        ctx->current_edge_flag = saved_flag;
-        hgl_finish_vertex(ctx, v);
+    }
+    struct gather_job job = {ctx, count, first, indices, itype, slot};
+    hgl_pool_run(pool, gather_job, &job);
+    /* the index array leaves the current index at the last element's */
+    if (ctx->index_array.enabled) {
+        const struct hgl_array *a = &ctx->index_array;
+        size_t last = draw_element(indices, itype, first, count - 1);
+        ctx->current_index = hgl_to_float(fetch_raw(a->type, element(a, last), 0));
     }
     /* lighting with color material leaves the material at the last
      * vertex's color, copied or not */
