@@ -8,7 +8,6 @@ core_sources = files(
   'math/matrix.c',
   'fb/framebuffer.c',
   'prim/assemble.c',
-  'raster/bin.c',
   'raster/kern_avx2.c',
   'raster/kern_c.c',
   'raster/kern_sse2.c',

@@ -265,12 +265,6 @@ static inline bool hgl_rows_meet_band(int y0, int y1, int count, int index)
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
                          const struct hgl_prepared *p, int band_count, int band_index);
 
-/* The same, in the pixels of rectangle r only (its part of the triangle's
- * box): a tile.  Each pixel's result is the same whatever rectangles the
- * box is cut into. */
-void hgl_raster_prepared_rect(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                              const struct hgl_prepared *p, struct hgl_rect r);
-
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the
  * eye-space position), the alpha, stencil and depth tests, blending and the

@@ -30,7 +30,6 @@ struct tri_ctx {
     const struct hgl_tri_setup *tri;
     const struct hgl_prepared *p;
     int band_count, band_index;    /* rows y with (y / HGL_BAND_ROWS) % count == index */
-    struct hgl_rect box;           /* the pixels to visit: the triangle's box, or part of it */
     const struct hgl_kernels *k;   /* the data-parallel stages */
 };
 
@@ -344,10 +343,10 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     /* A small triangle's rows are mostly each a cache line or two of the
      * depth and color buffers, not yet in cache: ask for all of them at
      * once, so that their misses overlap instead of coming row by row. */
-    if (t->box.y1 - t->box.y0 <= 16 && t->box.x1 - t->box.x0 <= 32)
-        for (int y = t->box.y0; y < t->box.y1; y++) {
-            const size_t a = (size_t)y * (size_t)fb->width + (size_t)t->box.x0;
-            const size_t b = a + (size_t)(t->box.x1 - t->box.x0 - 1);
+    if (tri->box.y1 - tri->box.y0 <= 16 && tri->box.x1 - tri->box.x0 <= 32)
+        for (int y = tri->box.y0; y < tri->box.y1; y++) {
+            const size_t a = (size_t)y * (size_t)fb->width + (size_t)tri->box.x0;
+            const size_t b = a + (size_t)(tri->box.x1 - tri->box.x0 - 1);
             if (depth) {
                 __builtin_prefetch(fb->depth + a, 1);
                 __builtin_prefetch(fb->depth + b, 1);
@@ -355,7 +354,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             __builtin_prefetch(fb->color + 4 * a, 1);
             __builtin_prefetch(fb->color + 4 * b, 1);
         }
-    for (int y = t->box.y0; y < t->box.y1; y++) {
+    for (int y = tri->box.y0; y < tri->box.y1; y++) {
         if (t->band_count > 1 && (y / HGL_BAND_ROWS) % t->band_count != t->band_index) {
             y = (y / HGL_BAND_ROWS + 1) * HGL_BAND_ROWS - 1; /* to the next band */
             continue;
@@ -371,7 +370,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         const double rt = tex ? t->p->T[1] * py + t->p->T[2] : 0.0;
         const double rq = tex ? t->p->Q[1] * py + t->p->Q[2] : 0.0;
         struct span_cache cache = {.seg = -1};
-        int xs = t->box.x0, xe = t->box.x1;
+        int xs = tri->box.x0, xe = tri->box.x1;
         /* (a box a few pixels wide is tested whole: cheaper than the three
          * divisions of narrowing it) */
         if (xe - xs > 12 && (!narrow_span(tri->e[0][0], r0, tri->band[0], &xs, &xe) ||
@@ -589,33 +588,14 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
     return true;
 }
 
-static void raster_in(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                      const struct hgl_prepared *p, int band_count, int band_index,
-                      struct hgl_rect box)
+void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
+                         const struct hgl_prepared *p, int band_count, int band_index)
 {
-    struct tri_ctx t = {st, fb, &p->tri, p, band_count, band_index, box, hgl_kernels()};
+    struct tri_ctx t = {st, fb, &p->tri, p, band_count, band_index, hgl_kernels()};
     const bool depth = st->depth_test && fb->depth;
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
     raster_fns[(depth ? 8 : 0) + (p->smooth ? 4 : 0) + (tex ? 2 : 0) + (ops ? 1 : 0)](&t);
-}
-
-void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, int band_count, int band_index)
-{
-    raster_in(st, fb, p, band_count, band_index, p->tri.box);
-}
-
-void hgl_raster_prepared_rect(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                              const struct hgl_prepared *p, struct hgl_rect r)
-{
-    const struct hgl_rect b = p->tri.box;
-    r.x0 = r.x0 > b.x0 ? r.x0 : b.x0;
-    r.y0 = r.y0 > b.y0 ? r.y0 : b.y0;
-    r.x1 = r.x1 < b.x1 ? r.x1 : b.x1;
-    r.y1 = r.y1 < b.y1 ? r.y1 : b.y1;
-    if (r.x0 < r.x1 && r.y0 < r.y1)
-        raster_in(st, fb, p, 1, 0, r);
 }
 
 void hgl_draw_triangle(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,

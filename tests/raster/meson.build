@@ -13,6 +13,4 @@ unit_tests += [
   ['raster_adversarial', files('test_adversarial.c'), 'public', 'raster'],
   ['raster_prims', files('test_prims.c'), 'public', 'raster'],
   ['raster_parallel', files('test_parallel.c'), 'public', 'raster'],
-  ['raster_bins', files('test_bins.c'), 'internal', 'raster'],
-  ['raster_tiles', files('test_tiles.c'), 'internal', 'raster'],
 ]
