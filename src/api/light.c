@@ -113,8 +113,8 @@ GLAPI void GLAPIENTRY glLightf(GLenum l, GLenum pname, GLfloat param)
     HGL_GET_CONTEXT(HGL_NOTHING);
     HGL_COMPILE(eef, glLightf, l, pname, param);
     HGL_OUTSIDE_BEGIN_END(HGL_NOTHING);
-    double d = param;
-    light(ctx, l, pname, &d, false);
+    const double d[4] = {param, 0.0, 0.0, 0.0}; /* (light() rejects vector pnames here) */
+    light(ctx, l, pname, d, false);
 }
 
 GLAPI void GLAPIENTRY glLighti(GLenum l, GLenum pname, GLint param)
@@ -122,8 +122,8 @@ GLAPI void GLAPIENTRY glLighti(GLenum l, GLenum pname, GLint param)
     HGL_GET_CONTEXT(HGL_NOTHING);
     HGL_COMPILE(eei, glLighti, l, pname, param);
     HGL_OUTSIDE_BEGIN_END(HGL_NOTHING);
-    double d = param;
-    light(ctx, l, pname, &d, false);
+    const double d[4] = {param, 0.0, 0.0, 0.0}; /* (light() rejects vector pnames here) */
+    light(ctx, l, pname, d, false);
 }
 
 GLAPI void GLAPIENTRY glLightfv(GLenum l, GLenum pname, const GLfloat *params)

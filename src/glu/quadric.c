@@ -48,6 +48,7 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define PI 3.14159265358979323846
 
@@ -159,6 +160,7 @@ static void surface_at(const struct surface *s, double u, double v, struct qvert
 {
     /* A closed surface's last column takes the first's angle exactly, so
      * that the seam's vertices coincide (watertight). */
+    memset(out, 0, sizeof *out); /* (every shape sets every field; this says so) */
     double uu = s->closed && u >= (double)s->slices ? 0.0 : u;
     double fu = u / s->slices, fv = v / s->rings;
     switch (s->shape) {

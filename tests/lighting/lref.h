@@ -275,6 +275,8 @@ static inline void lr_xform(const double m[16], const double v[4], double out[4]
  * singular. */
 static inline int lr_invert(const double m[16], double out[16])
 {
+    for (int k = 0; k < 16; k++)
+        out[k] = 0.0; /* defined even when singular */
     double a[4][8];
     for (int r = 0; r < 4; r++)
         for (int c = 0; c < 4; c++) {
