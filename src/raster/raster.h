@@ -179,8 +179,9 @@ void hgl_cross3(const double a[3], const double b[3], double out[3]);
  * within `clip`, without dividing where w <= 0: a vertex with w <= 0 on the
  * outer side of a viewport boundary plane pushes the box to that boundary.
  * Returns false when the triangle is trivially invisible (all vertices on
- * the outer side of one boundary plane, or all w <= 0).  The box may be
- * larger than the covered pixels (never smaller). */
+ * the outer side of one boundary plane, or all w <= 0) or its box holds no
+ * pixel centre.  The box may be larger than the covered pixels (never
+ * smaller). */
 bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *box);
 
 /* Set up the triangle (v0, v1, v2); false when nothing can be drawn

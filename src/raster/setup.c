@@ -65,11 +65,16 @@ static bool blinn_axis(const double v[3][3], int k, double bmin, double bmax, do
     return true;
 }
 
-/* Pixels whose centre x + 0.5 may lie in [lo, hi], widened by one pixel on
- * each side against rounding in the division, clamped to [cmin, cmax). */
+/* Pixels whose centre x + 0.5 may lie in [lo, hi], clamped to [cmin, cmax).
+ * lo and hi are vertex positions P/w, each a correctly rounded quotient of
+ * the folded coordinates (or a boundary, an integer): off from the exact
+ * value by at most |P/w| 2^-53, so a margin of 1e-12 |value| + 1e-9 pixels
+ * keeps every centre the exact triangle may hold.  (A triangle smaller than
+ * a pixel between centres gets an empty span: nothing to draw.) */
 static void pixel_span(double lo, double hi, int cmin, int cmax, int *p0, int *p1)
 {
-    double a = ceil(lo - 0.5) - 1.0, b = floor(hi - 0.5) + 2.0;
+    const double tl = 1e-12 * fabs(lo) + 1e-9, th = 1e-12 * fabs(hi) + 1e-9;
+    double a = ceil(lo - 0.5 - tl), b = floor(hi - 0.5 + th) + 1.0;
     a = a < cmin ? cmin : (a > cmax ? cmax : a);
     b = b < cmin ? cmin : (b > cmax ? cmax : b);
     *p0 = (int)a;

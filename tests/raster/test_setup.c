@@ -650,19 +650,31 @@ static void test_rows_match_box(void **state)
     }
 }
 
-/* Boxes must not be wildly larger than the triangle when it is all w > 0
- * and inside the clip: at most the pixel bounding box widened by 2. */
+/* Boxes must not be larger than the triangle needs when it is all w > 0
+ * and inside the clip: within the pixel bounding box widened by 1, holding
+ * every pixel centre of the vertices' bounding box; and a triangle is
+ * rejected only when no pixel centre lies in that bounding box (one
+ * between the centres draws nothing). */
 static void test_blinn_box_tight(void **state)
 {
     (void)state;
     struct rt_rng rng = {0x5e70007};
     struct hgl_raster_state st = make_state(0, 0, FW, FH);
-    int bad = 0;
+    int bad = 0, empty = 0;
     for (int iter = 0; iter < 5000; iter++) {
         double V[3][3], lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+        /* every other triangle within 1.5 pixels, sometimes on centres */
+        const double cx = rt_range(&rng, 2, FW - 2), cy = rt_range(&rng, 2, FH - 2);
+        const double span = iter % 2 ? 0.0 : iter % 4 ? 1.5 : 0.2;
         for (int i = 0; i < 3; i++) {
             double w = pow(10.0, rt_range(&rng, -2, 2));
             double p[2] = {rt_range(&rng, 1, FW - 1), rt_range(&rng, 1, FH - 1)};
+            if (span > 0.0) {
+                p[0] = cx + rt_range(&rng, -span / 2, span / 2);
+                p[1] = cy + rt_range(&rng, -span / 2, span / 2);
+                if (iter % 8 == 0)
+                    p[0] = floor(p[0]) + 0.5; /* a vertex on a column of centres */
+            }
             V[i][0] = p[0] * w;
             V[i][1] = p[1] * w;
             V[i][2] = w;
@@ -672,13 +684,25 @@ static void test_blinn_box_tight(void **state)
                 hi[k] = q > hi[k] ? q : hi[k];
             }
         }
+        /* the pixel centres c + 1/2 in [lo, hi], per axis (margin 1e-9) */
+        int c0[2], c1[2];
+        for (int k = 0; k < 2; k++) {
+            c0[k] = (int)ceil(lo[k] - 0.5 - 1e-9);
+            c1[k] = (int)floor(hi[k] - 0.5 + 1e-9) + 1;
+        }
+        const bool centres = c0[0] < c1[0] && c0[1] < c1[1];
         struct hgl_rect box;
         if (!hgl_blinn_box(V, st.clip, &box)) {
-            bad++;
+            if (centres)
+                bad++;
+            else
+                empty++;
             continue;
         }
-        if (box.x0 < floor(lo[0]) - 2 || box.x1 > ceil(hi[0]) + 2 || box.y0 < floor(lo[1]) - 2 ||
-            box.y1 > ceil(hi[1]) + 2) {
+        if (box.x0 > c0[0] || box.x1 < c1[0] || box.y0 > c0[1] || box.y1 < c1[1])
+            bad++; /* a centre of the bounding box left out */
+        if (box.x0 < floor(lo[0]) - 1 || box.x1 > ceil(hi[0]) + 1 || box.y0 < floor(lo[1]) - 1 ||
+            box.y1 > ceil(hi[1]) + 1) {
             if (bad < 5)
                 print_error("loose box [%d,%d)x[%d,%d) for [%g,%g]x[%g,%g]\n", box.x0, box.x1,
                             box.y0, box.y1, lo[0], hi[0], lo[1], hi[1]);
@@ -686,7 +710,9 @@ static void test_blinn_box_tight(void **state)
         }
     }
     if (bad)
-        fail_msg("%d boxes rejected or far larger than the triangle", bad);
+        fail_msg("%d boxes wrongly rejected, short or larger than the triangle", bad);
+    print_message("blinn: %d of 5000 triangles hold no pixel centre and were rejected\n", empty);
+    assert_true(empty > 500);
 }
 
 static void test_blinn_trivial_reject(void **state)
