@@ -34,8 +34,8 @@ void hgl_cross3(const double a[3], const double b[3], double out[3])
  * (a "maybe outside" vertex pushes), and can only fail to reject, never
  * reject wrongly.  Returns false when every vertex is strictly outside one
  * boundary: then every point of the triangle is, and nothing is visible. */
-static bool blinn_axis(const double v[3][3], int k, double bmin, double bmax, double *lo,
-                       double *hi)
+static bool blinn_axis(const double v[3][3], const double iw[3], int k, double bmin, double bmax,
+                       double *lo, double *hi)
 {
     int out_min = 0, out_max = 0;
     bool push_min = false, push_max = false;
@@ -53,7 +53,7 @@ static bool blinn_axis(const double v[3][3], int k, double bmin, double bmax, do
         if (fmax > -tmax)
             push_max = true;
         if (w > 0.0) {
-            double q = p / w;
+            double q = p * iw[i]; /* within 2 ulps of P/w: pixel_span's margin holds */
             mn = q < mn ? q : mn;
             mx = q > mx ? q : mx;
         }
@@ -66,9 +66,9 @@ static bool blinn_axis(const double v[3][3], int k, double bmin, double bmax, do
 }
 
 /* Pixels whose centre x + 0.5 may lie in [lo, hi], clamped to [cmin, cmax).
- * lo and hi are vertex positions P/w, each a correctly rounded quotient of
- * the folded coordinates (or a boundary, an integer): off from the exact
- * value by at most |P/w| 2^-53, so a margin of 1e-12 |value| + 1e-9 pixels
+ * lo and hi are vertex positions P/w, each P times a correctly rounded 1/w
+ * (or a boundary, an integer): off from the exact value by at most
+ * |P/w| 2^-52, so a margin of 1e-12 |value| + 1e-9 pixels
  * keeps every centre the exact triangle may hold.  (A triangle smaller than
  * a pixel between centres gets an empty span: nothing to draw.) */
 static void pixel_span(double lo, double hi, int cmin, int cmax, int *p0, int *p1)
@@ -87,9 +87,11 @@ bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *
         return false;
     if (!(v[0][2] > 0.0 || v[1][2] > 0.0 || v[2][2] > 0.0))
         return false; /* every point has w <= 0: all behind the eye */
-    double xlo, xhi, ylo, yhi;
-    if (!blinn_axis(v, 0, clip.x0, clip.x1, &xlo, &xhi) ||
-        !blinn_axis(v, 1, clip.y0, clip.y1, &ylo, &yhi))
+    double xlo, xhi, ylo, yhi, iw[3];
+    for (int i = 0; i < 3; i++)
+        iw[i] = v[i][2] > 0.0 ? 1.0 / v[i][2] : 0.0;
+    if (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
+        !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi))
         return false;
     pixel_span(xlo, xhi, clip.x0, clip.x1, &box->x0, &box->x1);
     pixel_span(ylo, yhi, clip.y0, clip.y1, &box->y0, &box->y1);
@@ -123,8 +125,10 @@ bool hgl_triangle_rows(const struct hgl_raster_state *st, const struct hgl_rvert
         return false;
     if (!(V[0][2] > 0.0 || V[1][2] > 0.0 || V[2][2] > 0.0))
         return false;
-    double lo, hi;
-    if (!blinn_axis(V, 1, clip.y0, clip.y1, &lo, &hi))
+    double lo, hi, iw[3];
+    for (int i = 0; i < 3; i++)
+        iw[i] = V[i][2] > 0.0 ? 1.0 / V[i][2] : 0.0;
+    if (!blinn_axis(V, iw, 1, clip.y0, clip.y1, &lo, &hi))
         return false;
     pixel_span(lo, hi, clip.y0, clip.y1, y0, y1);
     return *y0 < *y1;
@@ -141,6 +145,10 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
             return false;
         hgl_fold_vertex(st, vs[i]->clip, V[i]);
     }
+
+    /* the box first: most of a sub-pixel triangle's setup ends here */
+    if (!hgl_blinn_box(V, st->clip, &tri->box))
+        return false;
 
     hgl_cross3(V[1], V[2], tri->e[0]);
     hgl_cross3(V[2], V[0], tri->e[1]);
@@ -164,10 +172,8 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
     }
     tri->det = det;
     tri->front = (det > 0.0) == st->front_is_ccw;
-    if (((st->cull & HGL_CULL_FRONT) && tri->front) || ((st->cull & HGL_CULL_BACK) && !tri->front))
-        return false;
-
-    return hgl_blinn_box(V, st->clip, &tri->box);
+    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
+             ((st->cull & HGL_CULL_BACK) && !tri->front));
 }
 
 bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
