@@ -13,7 +13,9 @@
  *   overdraw    12 huge textured quads at stacked depths (heavy overdraw)
  *               and a textured floor from behind the eye to the horizon
  *   subpixel    1,000,000 sub-pixel triangles
- *   bunny       the Stanford bunny (69,451 triangles), colored by normal
+ *   bunny       the Stanford bunny (69,451 triangles, glDrawElements) lit by a
+ *               directional and a positional light, with specular
+ *               highlights and GL_COLOR_MATERIAL (colors from the normals)
  */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -88,10 +90,10 @@ static void perspective(void)
 }
 
 /* Geometry in client arrays, drawn with glDrawArrays/glDrawElements. */
-static float *pos, *tex, *col;
+static float *pos, *tex, *col, *nrm;
 static unsigned *idx;
 static int nverts, nidx;
-static int textured;
+static int textured, lit;
 
 static void alloc_arrays(int nv)
 {
@@ -194,11 +196,40 @@ static int setup_bunny(const char *dir)
     }
     for (int i = 0; i < nv; i++) {
         float l = sqrtf(n[3 * i] * n[3 * i] + n[3 * i + 1] * n[3 * i + 1] + n[3 * i + 2] * n[3 * i + 2]);
-        for (int d = 0; d < 3; d++)
-            col[3 * i + d] = l > 0 ? 0.5f + 0.5f * n[3 * i + d] / l : 0.5f;
+        for (int d = 0; d < 3; d++) {
+            n[3 * i + d] = l > 0 ? n[3 * i + d] / l : (d == 2 ? 1.0f : 0.0f);
+            col[3 * i + d] = 0.6f + 0.4f * n[3 * i + d];
+        }
     }
-    free(n);
+    nrm = n;
+    lit = 1;
     return 0;
+}
+
+/* Two lights (set with an identity modelview: given in eye space), a
+ * shiny material whose ambient and diffuse follow the color array. */
+static void setup_lighting(void)
+{
+    const GLfloat dir[4] = {0.3f, 0.6f, 1.0f, 0.0f}, white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    const GLfloat pos1[4] = {-0.2f, 0.1f, 0.0f, 1.0f}, warm[4] = {0.7f, 0.5f, 0.3f, 1.0f};
+    const GLfloat spec[4] = {0.6f, 0.6f, 0.6f, 1.0f}, amb[4] = {0.15f, 0.15f, 0.2f, 1.0f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    glLightfv(GL_LIGHT0, GL_POSITION, dir);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightfv(GL_LIGHT1, GL_POSITION, pos1);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, warm);
+    glLightfv(GL_LIGHT1, GL_SPECULAR, warm);
+    glLightf(GL_LIGHT1, GL_LINEAR_ATTENUATION, 2.0f);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_LIGHTING);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glNormalPointer(GL_FLOAT, 0, nrm);
 }
 
 static void draw_scene(const char *scene)
@@ -275,6 +306,8 @@ int main(int argc, char **argv)
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, pos);
     glColorPointer(3, GL_FLOAT, 0, col);
+    if (lit)
+        setup_lighting();
 
     draw_scene(scene); /* warm-up, untimed */
     printf("frame_ms:");
