@@ -28,6 +28,7 @@ add_project_arguments(common_args + ['-fvisibility-inlines-hidden'], language: '
 m_dep = cc.find_library('m', required: false)
 threads_dep = dependency('threads')
 oiio_dep = dependency('OpenImageIO')
+dl_dep = dependency('dl')
 
 inc_public = include_directories('include')
 inc_src = include_directories('src')
@@ -37,7 +38,7 @@ subdir('src')
 hgl_dep = declare_dependency(link_with: libhgl.get_shared_lib(), include_directories: inc_public)
 # Tests of internals link the objects directly and see src/.
 hgl_internal_dep = declare_dependency(link_with: hgl_core,
-  include_directories: [inc_public, inc_src], dependencies: [m_dep, threads_dep, oiio_dep])
+  include_directories: [inc_public, inc_src], dependencies: [m_dep, threads_dep, dl_dep])
 
 subdir('demos')
 if get_option('tests')

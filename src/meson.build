@@ -44,7 +44,7 @@ core_sources = files(
   'api/texenv.c',
   'api/texture.c',
   'api/vertex.c',
-  'io/image_io.cpp',
+  'io/image_io.c',
 )
 
 # GLU and GLUT subsets and the window presenter (each folder lists its
@@ -55,15 +55,26 @@ glut_deps = []
 subdir('glu')
 subdir('glut')
 
+module_dir = get_option('prefix') / get_option('libdir') / 'hgl'
 hgl_core = static_library('hgl_core', core_sources, glu_sources, glut_sources, procs_c,
   include_directories: [inc_public, inc_src],
-  dependencies: [m_dep, threads_dep, oiio_dep] + glut_deps,
+  c_args: ['-DHGL_MODULE_DIR="' + module_dir + '"'],
+  dependencies: [m_dep, threads_dep, dl_dep] + glut_deps,
   pic: true)
+
+# Picture files through OpenImageIO, in a module of their own that
+# io/image_io.c loads at the first use (so that programs which never read
+# or write a file do not load OpenImageIO and its ~260 libraries).
+io_module = shared_module('hgl-io', 'io/image_io.cpp',
+  include_directories: [inc_src],
+  dependencies: [oiio_dep],
+  install: true,
+  install_dir: module_dir)
 
 version_script = meson.current_source_dir() / 'hgl.map'
 libhgl = both_libraries('hgl',
   link_whole: hgl_core,
-  dependencies: [m_dep, threads_dep, oiio_dep] + glut_deps,
+  dependencies: [m_dep, threads_dep, dl_dep] + glut_deps,
   link_args: cc.get_supported_link_arguments('-Wl,--version-script=' + version_script),
   link_depends: files('hgl.map'),
   version: meson.project_version(),

@@ -1,5 +1,9 @@
 cmocka_dep = dependency('cmocka')
 
+# Programs that link the library's objects (not libhgl.so) find the image
+# I/O module here (src/io/image_io.c).
+add_test_setup('hgl', env: {'HGL_IO_MODULE': io_module.full_path()}, is_default: true)
+
 # Unit and image tests: name, sources, what they link against, suite.
 # 'internal' tests see src/ and link the library's objects directly;
 # 'public' tests use only the public headers' API and link libhgl.so.

@@ -1,10 +1,15 @@
 /*
  * image_io.cpp - hgl's picture file I/O on top of OpenImageIO 2.4.
  *
- * This is the only C++ in hgl.  It exposes the plain C interface of
- * image_io.h and keeps every C++ thing (exceptions, std::string, OIIO
- * objects) on this side: each entry point catches everything and turns it
- * into a -1 return plus a message, so C callers never see an exception.
+ * This is the only C++ in hgl, and it is not in libhgl itself: it is built
+ * as a module of its own (libhgl-io.so) that image_io.c loads the first
+ * time a picture is read or written, so that a GL program which never
+ * touches a file does not load OpenImageIO and the couple of hundred
+ * libraries behind it.  It exports hgl_io_module_write and
+ * hgl_io_module_read, the two entry points of image_io.h, and keeps every
+ * C++ thing (exceptions, std::string, OIIO objects) on this side: each
+ * entry point catches everything and turns it into a -1 return plus a
+ * message, so C callers never see an exception.
  *
  * Design of hgl_io_write:
  *
@@ -38,6 +43,8 @@
 #include "image_io.h"
 
 #include <OpenImageIO/imageio.h>
+
+#define HGL_IO_EXPORT __attribute__((visibility("default")))
 
 #include <atomic>
 #include <cerrno>
@@ -577,17 +584,19 @@ int guarded(char *err, size_t errlen, const char *what, F fn) noexcept
 
 } // namespace
 
-extern "C" int hgl_io_write(const char *path, int width, int height, int channels,
-                            enum hgl_io_type type, const void *first_row,
-                            ptrdiff_t row_stride, char *err, size_t errlen)
+extern "C" HGL_IO_EXPORT int hgl_io_module_write(const char *path, int width, int height,
+                                                int channels, enum hgl_io_type type,
+                                                const void *first_row, ptrdiff_t row_stride,
+                                                char *err, size_t errlen)
 {
     return guarded(err, errlen, "image write", [&] {
         do_write(path, width, height, channels, raw_type(&type), first_row, row_stride);
     });
 }
 
-extern "C" int hgl_io_read(const char *path, enum hgl_io_type want_type,
-                           struct hgl_io_image *out, char *err, size_t errlen)
+extern "C" HGL_IO_EXPORT int hgl_io_module_read(const char *path, enum hgl_io_type want_type,
+                                               struct hgl_io_image *out, char *err,
+                                               size_t errlen)
 {
     if (out) {
         out->width = out->height = out->channels = 0;
@@ -595,14 +604,4 @@ extern "C" int hgl_io_read(const char *path, enum hgl_io_type want_type,
         out->pixels = nullptr;
     }
     return guarded(err, errlen, "image read", [&] { do_read(path, raw_type(&want_type), out); });
-}
-
-extern "C" void hgl_io_free(struct hgl_io_image *img)
-{
-    if (!img)
-        return;
-    std::free(img->pixels);
-    img->pixels = nullptr;
-    img->width = img->height = img->channels = 0;
-    img->type = HGL_IO_UINT8;
 }

@@ -19,5 +19,5 @@ user_cflags = san == 'none' ? '' : '-fsanitize=' + san
 test('install', find_program('sh'),
   args: [files('test_install.sh'), meson.project_build_root(), meson.project_source_root(),
     user_cflags],
-  depends: [libhgl.get_shared_lib(), libhgl.get_static_lib()],
+  depends: [libhgl.get_shared_lib(), libhgl.get_static_lib(), io_module],
   suite: 'build', is_parallel: false, timeout: 300)
