@@ -345,6 +345,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
      * once, so that their misses overlap instead of coming row by row. */
     if (tri->box.y1 - tri->box.y0 <= 16 && tri->box.x1 - tri->box.x0 <= 32)
         for (int y = tri->box.y0; y < tri->box.y1; y++) {
+            if (t->band_count > 1 && (y / HGL_BAND_ROWS) % t->band_count != t->band_index)
+                continue; /* another thread's row: not this one's cache */
             const size_t a = (size_t)y * (size_t)fb->width + (size_t)tri->box.x0;
             const size_t b = a + (size_t)(tri->box.x1 - tri->box.x0 - 1);
             if (depth) {
