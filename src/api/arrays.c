@@ -414,10 +414,13 @@ static void gather_job(void *arg, int index, int count)
     const struct gather_job *g = arg;
     struct hgl_context *ctx = g->ctx;
     uint32_t *slot = g->slot;
+    const void *indices = g->indices; /* (in locals: the loop calls out) */
+    const GLenum itype = g->itype;
+    const size_t first = g->first;
     size_t lo, hi;
     hgl_pool_range(g->count, index, count, &lo, &hi);
     for (size_t k = lo; k < hi; k++) {
-        size_t i = draw_element(g->indices, g->itype, g->first, k);
+        size_t i = draw_element(indices, itype, first, k);
         struct hgl_vertex *v = &ctx->verts[k];
         if (slot) {
             if (slot[i] == UINT32_MAX)
@@ -437,7 +440,7 @@ static void gather_job(void *arg, int index, int count)
         return;
     hgl_pool_barrier(ctx->pool);
     for (size_t k = lo; k < hi; k++) {
-        size_t i = draw_element(g->indices, g->itype, g->first, k);
+        size_t i = draw_element(indices, itype, first, k);
         if (slot[i] != k)
             ctx->verts[k] = ctx->verts[slot[i]];
     }
