@@ -64,10 +64,12 @@ wait_file() { # wait_file FILE: up to 10 s
 }
 
 # shot NAME FRAMEBUFFER: the screen's top left corner against the framebuffer
-# (a few tries: a loaded X server may still be drawing the last swap).
+# (several tries over about five seconds: on a loaded machine the X server
+# may still be drawing the last swap, or the program still answering the
+# expose it missed while it loaded the image module to write FRAMEBUFFER).
 shot() {
-    for try in 1 2 3 4; do
-        sleep 0.3
+    for try in 1 2 3 4 5 6 7 8 9 10; do
+        sleep 0.5
         xwd -root -silent >"$work/$1.xwd"
         if "$imgcmp" "$2" "$work/$1.xwd" --offset 0,0 --tol 2 --max-frac 0.001 \
             --diff "$work/$1-diff.ppm"; then
