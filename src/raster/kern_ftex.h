@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "fragment/texture.h"
+#include "math/convert.h"
 
 /* A chunk's starting values, in float (see hgl_ftex_setup). */
 struct hgl_ftex_chunk {
@@ -42,17 +43,6 @@ struct hgl_ftex_chunk {
     float w, h;               /* the base level's size (for the level of detail) */
     float lmin, lmax, cmag;   /* GL_TEXTURE_MIN_LOD, MAX_LOD; magnification below cmag */
 };
-
-/* A double as a float, out-of-range values as the largest float of their
- * sign (the conversion itself is undefined there). */
-static inline float hgl_ftex_narrow(double v)
-{
-    if (v > FLT_MAX)
-        return FLT_MAX;
-    if (v < -FLT_MAX)
-        return -FLT_MAX;
-    return (float)v;
-}
 
 /* 1 / v when that is a usable scale, else 1. */
 static inline double hgl_ftex_scale(double v)
@@ -71,28 +61,28 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
     const double px = base + 0.5;
     const double sp = f->S[0] * px + f->rs, tp = f->T[0] * px + f->rt, qp = f->Q[0] * px + f->rq;
     const double nq = hgl_ftex_scale(qp);
-    c->sp = hgl_ftex_narrow(sp * nq);
-    c->tp = hgl_ftex_narrow(tp * nq);
-    c->qp = hgl_ftex_narrow(qp * nq);
-    c->S0 = hgl_ftex_narrow(f->S[0] * nq);
-    c->S1 = hgl_ftex_narrow(f->S[1] * nq);
-    c->T0 = hgl_ftex_narrow(f->T[0] * nq);
-    c->T1 = hgl_ftex_narrow(f->T[1] * nq);
-    c->Q0 = hgl_ftex_narrow(f->Q[0] * nq);
-    c->Q1 = hgl_ftex_narrow(f->Q[1] * nq);
+    c->sp = hgl_to_float(sp * nq);
+    c->tp = hgl_to_float(tp * nq);
+    c->qp = hgl_to_float(qp * nq);
+    c->S0 = hgl_to_float(f->S[0] * nq);
+    c->S1 = hgl_to_float(f->S[1] * nq);
+    c->T0 = hgl_to_float(f->T[0] * nq);
+    c->T1 = hgl_to_float(f->T[1] * nq);
+    c->Q0 = hgl_to_float(f->Q[0] * nq);
+    c->Q1 = hgl_to_float(f->Q[1] * nq);
     double E[3];
     for (int k = 0; k < 3; k++)
         E[k] = f->a[k] * px + f->r[k];
     const double ne = f->smooth ? hgl_ftex_scale(E[0] + E[1] + E[2]) : 1.0;
     for (int k = 0; k < 3; k++) {
-        c->e[k] = f->smooth ? hgl_ftex_narrow(E[k] * ne) : 0.0f;
-        c->a[k] = f->smooth ? hgl_ftex_narrow(f->a[k] * ne) : 0.0f;
+        c->e[k] = f->smooth ? hgl_to_float(E[k] * ne) : 0.0f;
+        c->a[k] = f->smooth ? hgl_to_float(f->a[k] * ne) : 0.0f;
     }
     const struct hgl_sampler *sm = f->sm;
     c->w = (float)sm->level[sm->base_level].width;
     c->h = (float)sm->level[sm->base_level].height;
-    c->lmin = hgl_ftex_narrow(sm->min_lod);
-    c->lmax = hgl_ftex_narrow(sm->max_lod);
+    c->lmin = hgl_to_float(sm->min_lod);
+    c->lmax = hgl_to_float(sm->max_lod);
     c->cmag = (float)hgl_texture_mag_c(sm);
 }
 
