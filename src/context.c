@@ -158,14 +158,12 @@ void hgl_context_fini(struct hgl_context *ctx)
     free(ctx->verts);
     free(ctx->elem_slot);
     free(ctx->rverts);
-    free(ctx->batch);
     free(ctx->batch_idx);
     free(ctx->batch_ok);
     free(ctx->poly_idx);
     ctx->poly_idx = NULL;
     ctx->verts = NULL;
     ctx->rverts = NULL;
-    ctx->batch = NULL;
     ctx->batch_idx = NULL;
     ctx->batch_ok = NULL;
 }

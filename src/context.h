@@ -259,9 +259,8 @@ struct hgl_context {
     /* Draw-time scratch, kept between draws: no allocation per frame. */
     struct hgl_rvertex *rverts;
     size_t cap_rverts;
-    struct hgl_prepared *batch;     /* triangles set up, waiting for the pixel loop */
-    size_t (*batch_idx)[4];         /* their vertex indices and provoking vertex */
-    bool *batch_ok;                 /* set up successfully (not culled, not empty) */
+    size_t (*batch_idx)[4];         /* a batch's triangles: vertex indices, provoking vertex */
+    bool *batch_ok;                 /* per thread and triangle: meets the thread's bands */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -509,7 +509,7 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
         ctx->rverts = p;
         ctx->cap_rverts = n;
     }
-    if (!ctx->batch_idx) { /* (ctx->batch is no longer used; batch_ok holds the bins) */
+    if (!ctx->batch_idx) {
         ctx->batch_idx = malloc(BATCH * sizeof *ctx->batch_idx);
         if (!ctx->batch_idx) {
             hgl_error(ctx, GL_OUT_OF_MEMORY);
