@@ -16,7 +16,7 @@
  *    range, polygon offset, stencil, blending, alpha test, fog, color
  *    masks, user clip planes, triangles crossing w = 0, stacked full-screen
  *    quads, 16-, 24- and 32-bit depth buffers) rendered with each
- *    implementation forced, at 1 and 3 threads: color and depth buffers
+ *    implementation forced, at 1, 2 and 3 threads: color and depth buffers
  *    byte for byte equal to the plain C path's at 1 thread, and each scene
  *    draws a good share of the window (so the comparison is not empty).
  */
@@ -693,7 +693,7 @@ static void test_scenes_identical(void **state)
             assert_true(drawn > (size_t)W * H / 10);
         }
         for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-            for (int threads = 1; threads <= 3; threads += 2) {
+            for (int threads = 1; threads <= 3; threads++) {
                 if (!hgl_kernels_force(names[i]))
                     continue;
                 char t[8];
