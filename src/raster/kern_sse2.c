@@ -318,36 +318,61 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
         __m128 l = _mm_mul_ps(_mm_set1_ps(0.5f), ftex_log2_sse2(_mm_max_ps(A, B)));
         l = _mm_max_ps(l, _mm_set1_ps(c.lmin));
         l = _mm_min_ps(l, _mm_set1_ps(c.lmax));
-        /* the levels, lane by lane; one vector when the lanes agree */
-        float lam[4];
-        _mm_storeu_ps(lam, l);
-        struct hgl_ftex_levels lv[4];
-        bool same = true;
-        int first = -1;
-        for (int j = 0; j < 4; j++) {
-            if (!cv[j])
-                continue;
-            lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
-            if (first < 0)
-                first = j;
-            else if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb || lv[j].lin != lv[first].lin)
-                same = false;
+        /* The levels: as in the AVX2 version, one answer for the whole
+         * vector when every active lane magnifies or (*_MIPMAP_LINEAR)
+         * blends the same two levels; else lane by lane, and one vector only
+         * when the lanes agree. */
+        const int am = (cv[0] ? 1 : 0) | (cv[1] ? 2 : 0) | (cv[2] ? 4 : 0) | (cv[3] ? 8 : 0);
+        const __m128 fl = floor_sse2(l), above_c = _mm_cmpgt_ps(l, _mm_set1_ps(c.cmag));
+        __m128 fv = _mm_setzero_ps();
+        struct hgl_ftex_levels L;
+        if ((_mm_movemask_ps(above_c) & am) == 0) {
+            L = (struct hgl_ftex_levels){sm->base_level, sm->base_level, 0.0f,
+                                         sm->mag_filter == HGL_FILTER_LINEAR};
+        } else {
+            float lam[4], fls[4];
+            _mm_storeu_ps(lam, l);
+            _mm_storeu_ps(fls, fl);
+            const int first = __builtin_ctz((unsigned)am);
+            const bool mipl = sm->min_filter == HGL_FILTER_NEAREST_MIPMAP_LINEAR ||
+                              sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+            const __m128 above = _mm_and_ps(
+                above_c, _mm_cmplt_ps(l, _mm_set1_ps((float)(sm->max_level - sm->base_level))));
+            const __m128 samefl = _mm_cmpeq_ps(fl, _mm_set1_ps(fls[first]));
+            if (mipl && (_mm_movemask_ps(_mm_and_ps(above, samefl)) & am) == am) {
+                const int d = sm->base_level + (int)fls[first];
+                L = (struct hgl_ftex_levels){d, d + 1, 0.0f,
+                                             sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
+                fv = _mm_sub_ps(l, fl);
+            } else {
+                struct hgl_ftex_levels lv[4];
+                bool same = true;
+                for (int j = 0; j < 4; j++) {
+                    if (!cv[j])
+                        continue;
+                    lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
+                    if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb ||
+                        lv[j].lin != lv[first].lin)
+                        same = false;
+                }
+                if (!same) {
+                    for (int j = 0; j < 4; j++)
+                        if (cv[j])
+                            hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+                    continue;
+                }
+                L = lv[first];
+                float fr[4] = {0};
+                for (int j = 0; j < 4; j++)
+                    if (cv[j])
+                        fr[j] = lv[j].f;
+                fv = _mm_loadu_ps(fr);
+            }
         }
-        if (!same) {
-            for (int j = 0; j < 4; j++)
-                if (cv[j])
-                    hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
-            continue;
-        }
-        const struct hgl_ftex_levels L = lv[first];
         __m128 T[4];
         ftex_sample_sse2(&sm->level[L.la], L.lin, ss, tt, T);
         if (L.la != L.lb) {
-            float fr[4] = {0};
-            for (int j = 0; j < 4; j++)
-                if (cv[j])
-                    fr[j] = lv[j].f;
-            const __m128 fv = _mm_loadu_ps(fr), nf = _mm_sub_ps(one, fv);
+            const __m128 nf = _mm_sub_ps(one, fv);
             __m128 U[4];
             ftex_sample_sse2(&sm->level[L.lb], L.lin, ss, tt, U);
             for (int k = 0; k < 4; k++)
