@@ -404,27 +404,11 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
                                              sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
                 fv = _mm256_sub_ps(l, fl);
             } else {
-                struct hgl_ftex_levels lv[8];
-                bool same = true;
-                for (int j = 0; j < 8; j++) {
-                    if (!cv[j])
-                        continue;
-                    lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
-                    if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb ||
-                        lv[j].lin != lv[first].lin)
-                        same = false;
-                }
-                if (!same) {
-                    for (int j = 0; j < 8; j++)
-                        if (cv[j])
-                            hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+                float fr[8];
+                if (!hgl_ftex_agree(sm, &c, lam, cv, 8, first, &L, fr)) {
+                    hgl_ftex_each(f, &c, i, cv, 8, rgba);
                     continue;
                 }
-                L = lv[first];
-                float fr[8] = {0};
-                for (int j = 0; j < 8; j++)
-                    if (cv[j])
-                        fr[j] = lv[j].f;
                 fv = _mm256_loadu_ps(fr);
             }
         }

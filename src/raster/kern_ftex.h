@@ -176,6 +176,28 @@ static inline struct hgl_ftex_levels hgl_ftex_choose(const struct hgl_sampler *s
     }
 }
 
+/* The levels of a vector of `lanes` pixels whose clamped levels of detail
+ * are lam, for its active lanes (cv[j] != 0; `first` is the first of them):
+ * true, with the levels in *L and each lane's fraction in f[] (0 for the
+ * inactive ones), when every active lane samples the same levels the same
+ * way; false when they differ (the vector is then done pixel by pixel). */
+static inline bool hgl_ftex_agree(const struct hgl_sampler *sm, const struct hgl_ftex_chunk *c,
+                                  const float *lam, const uint8_t *cv, int lanes, int first,
+                                  struct hgl_ftex_levels *L, float *f)
+{
+    *L = hgl_ftex_choose(sm, c, lam[first]);
+    for (int j = 0; j < lanes; j++) {
+        f[j] = 0.0f;
+        if (!cv[j])
+            continue;
+        const struct hgl_ftex_levels lv = j == first ? *L : hgl_ftex_choose(sm, c, lam[j]);
+        if (lv.la != L->la || lv.lb != L->lb || lv.lin != L->lin)
+            return false;
+        f[j] = lv.f;
+    }
+    return true;
+}
+
 /* A float as an int when it is one in range, else INT_MIN (what the SIMD
  * conversions give). */
 static inline int hgl_ftex_int(float v)
@@ -255,6 +277,16 @@ static inline void hgl_ftex_pixel(const struct hgl_ftex_args *f, const struct hg
             A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
     }
     hgl_ftex_finish(f, c, fi, A, out);
+}
+
+/* The active lanes of a vector of `lanes` pixels from pixel i of the chunk,
+ * one by one (rgba: the chunk's first pixel). */
+static inline void hgl_ftex_each(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
+                                 int i, const uint8_t *cv, int lanes, uint8_t *rgba)
+{
+    for (int j = 0; j < lanes; j++)
+        if (cv[j])
+            hgl_ftex_pixel(f, c, i + j, rgba + 4 * (i + j));
 }
 
 #endif

@@ -345,27 +345,11 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
                                              sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
                 fv = _mm_sub_ps(l, fl);
             } else {
-                struct hgl_ftex_levels lv[4];
-                bool same = true;
-                for (int j = 0; j < 4; j++) {
-                    if (!cv[j])
-                        continue;
-                    lv[j] = hgl_ftex_choose(sm, &c, lam[j]);
-                    if (lv[j].la != lv[first].la || lv[j].lb != lv[first].lb ||
-                        lv[j].lin != lv[first].lin)
-                        same = false;
-                }
-                if (!same) {
-                    for (int j = 0; j < 4; j++)
-                        if (cv[j])
-                            hgl_ftex_pixel(f, &c, i + j, rgba + 4 * (i + j));
+                float fr[4];
+                if (!hgl_ftex_agree(sm, &c, lam, cv, 4, first, &L, fr)) {
+                    hgl_ftex_each(f, &c, i, cv, 4, rgba);
                     continue;
                 }
-                L = lv[first];
-                float fr[4] = {0};
-                for (int j = 0; j < 4; j++)
-                    if (cv[j])
-                        fr[j] = lv[j].f;
                 fv = _mm_loadu_ps(fr);
             }
         }
