@@ -81,15 +81,25 @@ static void pixel_span(double lo, double hi, int cmin, int cmax, int *p0, int *p
     *p1 = (int)b;
 }
 
-bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *box)
+/* What both axes of Blinn's box start from: false when nothing can be
+ * visible (an empty clip, or every point with w <= 0, all behind the eye);
+ * else iw, the reciprocals of the positive w (0 for the others). */
+static bool blinn_start(const double v[3][3], struct hgl_rect clip, double iw[3])
 {
     if (clip.x0 >= clip.x1 || clip.y0 >= clip.y1)
         return false;
     if (!(v[0][2] > 0.0 || v[1][2] > 0.0 || v[2][2] > 0.0))
-        return false; /* every point has w <= 0: all behind the eye */
-    double xlo, xhi, ylo, yhi, iw[3];
+        return false;
     for (int i = 0; i < 3; i++)
         iw[i] = v[i][2] > 0.0 ? 1.0 / v[i][2] : 0.0;
+    return true;
+}
+
+bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *box)
+{
+    double xlo, xhi, ylo, yhi, iw[3];
+    if (!blinn_start(v, clip, iw))
+        return false;
     if (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
         !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi))
         return false;
@@ -103,6 +113,20 @@ static bool finite4(const float c[4])
     return isfinite(c[0]) && isfinite(c[1]) && isfinite(c[2]) && isfinite(c[3]);
 }
 
+/* The three vertices folded (hgl_fold_vertex); false when one is not
+ * finite. */
+static bool fold3(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
+                  const struct hgl_rvertex *v1, const struct hgl_rvertex *v2, double V[3][3])
+{
+    const struct hgl_rvertex *vs[3] = {v0, v1, v2};
+    for (int i = 0; i < 3; i++) {
+        if (!finite4(vs[i]->clip))
+            return false;
+        hgl_fold_vertex(st, vs[i]->clip, V[i]);
+    }
+    return true;
+}
+
 bool hgl_setup_triangle(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                         const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                         struct hgl_tri_setup *tri)
@@ -113,21 +137,10 @@ bool hgl_setup_triangle(const struct hgl_raster_state *st, const struct hgl_rver
 bool hgl_triangle_rows(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                        const struct hgl_rvertex *v1, const struct hgl_rvertex *v2, int *y0, int *y1)
 {
-    const struct hgl_rvertex *vs[3] = {v0, v1, v2};
     const struct hgl_rect clip = st->clip;
-    double V[3][3];
-    for (int i = 0; i < 3; i++) {
-        if (!finite4(vs[i]->clip))
-            return false;
-        hgl_fold_vertex(st, vs[i]->clip, V[i]);
-    }
-    if (clip.x0 >= clip.x1 || clip.y0 >= clip.y1)
+    double V[3][3], lo, hi, iw[3];
+    if (!fold3(st, v0, v1, v2, V) || !blinn_start(V, clip, iw))
         return false;
-    if (!(V[0][2] > 0.0 || V[1][2] > 0.0 || V[2][2] > 0.0))
-        return false;
-    double lo, hi, iw[3];
-    for (int i = 0; i < 3; i++)
-        iw[i] = V[i][2] > 0.0 ? 1.0 / V[i][2] : 0.0;
     if (!blinn_axis(V, iw, 1, clip.y0, clip.y1, &lo, &hi))
         return false;
     pixel_span(lo, hi, clip.y0, clip.y1, y0, y1);
@@ -138,13 +151,9 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
                    const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                    struct hgl_tri_setup *tri)
 {
-    const struct hgl_rvertex *vs[3] = {v0, v1, v2};
     double (*V)[3] = tri->v;
-    for (int i = 0; i < 3; i++) {
-        if (!finite4(vs[i]->clip))
-            return false;
-        hgl_fold_vertex(st, vs[i]->clip, V[i]);
-    }
+    if (!fold3(st, v0, v1, v2, V))
+        return false;
 
     /* the box first: most of a sub-pixel triangle's setup ends here */
     if (!hgl_blinn_box(V, st->clip, &tri->box))
