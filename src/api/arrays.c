@@ -93,10 +93,10 @@ static void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
         out[k] = fetch_color(a->type, p, k); /* integer normals map to [-1, 1] like colors */
 }
 
-/* The array elements other than the position: the current attributes of
- * element i (spec 2.8, ArrayElement). */
-static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], float tc[4],
-                             float normal[3])
+/* The color, texture coordinate and normal of element i from the enabled
+ * arrays (the others are left as they are). */
+static void array_values(const struct hgl_context *ctx, size_t i, float color[4], float tc[4],
+                         float normal[3])
 {
     if (ctx->color_array.enabled)
         array_color(ctx, i, color);
@@ -104,10 +104,22 @@ static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], 
         array_texcoord(ctx, i, tc);
     if (ctx->normal_array.enabled)
         array_normal(ctx, i, normal);
-    if (ctx->edge_flag_array.enabled) {
-        const struct hgl_array *a = &ctx->edge_flag_array;
-        ctx->current_edge_flag = *(const GLboolean *)element(a, i) ? GL_TRUE : GL_FALSE;
-    }
+}
+
+/* Element i's edge flag from the edge flag array (which must be enabled). */
+static GLboolean array_edge_flag(const struct hgl_context *ctx, size_t i)
+{
+    return *(const GLboolean *)element(&ctx->edge_flag_array, i) ? GL_TRUE : GL_FALSE;
+}
+
+/* The array elements other than the position: the current attributes of
+ * element i (spec 2.8, ArrayElement). */
+static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], float tc[4],
+                             float normal[3])
+{
+    array_values(ctx, i, color, tc, normal);
+    if (ctx->edge_flag_array.enabled)
+        ctx->current_edge_flag = array_edge_flag(ctx, i);
     if (ctx->index_array.enabled)
         ctx->current_index = hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
 }
@@ -380,16 +392,9 @@ static void gather_element(const struct hgl_context *ctx, size_t i, struct hgl_v
     memcpy(v->color, ctx->current_color, sizeof v->color);
     memcpy(v->texcoord, ctx->current_texcoord, sizeof v->texcoord);
     memcpy(v->normal, ctx->current_normal, sizeof v->normal);
-    if (ctx->color_array.enabled)
-        array_color(ctx, i, v->color);
-    if (ctx->texcoord_array.enabled)
-        array_texcoord(ctx, i, v->texcoord);
-    if (ctx->normal_array.enabled)
-        array_normal(ctx, i, v->normal);
-    if (ctx->edge_flag_array.enabled)
-        v->edge_flag = *(const GLboolean *)element(&ctx->edge_flag_array, i) != GL_FALSE;
-    else
-        v->edge_flag = ctx->current_edge_flag != GL_FALSE;
+    array_values(ctx, i, v->color, v->texcoord, v->normal);
+    v->edge_flag = (ctx->edge_flag_array.enabled ? array_edge_flag(ctx, i)
+                                                 : ctx->current_edge_flag) != GL_FALSE;
 }
 
 /* Fewer elements are gathered on the calling thread alone. */
