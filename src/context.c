@@ -160,12 +160,14 @@ void hgl_context_fini(struct hgl_context *ctx)
     free(ctx->rverts);
     free(ctx->batch_idx);
     free(ctx->batch_ok);
+    free(ctx->batch_prep);
     free(ctx->poly_idx);
     ctx->poly_idx = NULL;
     ctx->verts = NULL;
     ctx->rverts = NULL;
     ctx->batch_idx = NULL;
     ctx->batch_ok = NULL;
+    ctx->batch_prep = NULL;
 }
 
 double *hgl_current_matrix(struct hgl_context *ctx)

@@ -261,6 +261,7 @@ struct hgl_context {
     size_t cap_rverts;
     size_t (*batch_idx)[4];         /* a batch's triangles: vertex indices, provoking vertex */
     bool *batch_ok;                 /* per thread and triangle: meets the thread's bands */
+    struct hgl_prepared *batch_prep; /* the batch's triangles, set up (with threads) */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -239,15 +239,14 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 
 /* Triangles go through in batches: the assembler's index triples are
  * collected, then the threads rasterize the batch in two steps.  First each
- * bins a contiguous share of the batch: it finds the rows of each triangle's
- * box (a small part of setup) and notes, for every thread, whether the
- * triangle meets that thread's bands of rows.  After a barrier each thread
- * runs through the whole batch in order and sets up and rasterizes only the
- * triangles noted for it, in its rows.  So the binning is done once, and
- * setup is shared out with the pixels; a triangle over several threads'
- * bands is set up by each of them, identically.  Every pixel is written by
- * one thread, in primitive order, with the same arithmetic as with one
- * thread: the image is bit-identical whatever the thread count. */
+ * sets up a contiguous share of the batch, into ctx->batch_prep, and notes
+ * for every thread whether the triangle meets that thread's bands of rows.
+ * After a barrier each thread runs through the whole batch in order and
+ * rasterizes the triangles noted for it, in its rows.  So every triangle is
+ * set up once, by one thread, and the setup is shared out evenly whatever
+ * the triangles' sizes.  Every pixel is written by one thread, in primitive
+ * order, with the same arithmetic as with one thread: the image is
+ * bit-identical whatever the thread count. */
 #define BATCH 8192
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
@@ -279,21 +278,30 @@ static void transform_job(void *arg, int index, int count)
     }
 }
 
-/* The binning step of thread index of count: for each triangle t of its
- * share of the batch, ctx->batch_ok[k * BATCH + t] says whether t meets
- * the bands of thread k (false also when its rows show it draws nothing). */
-static void bin_triangles(const struct draw_job *j, int index, int count)
+/* Set up triangle t of the batch into p; false when it draws nothing. */
+static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
+{
+    const struct hgl_rvertex *rv = j->ctx->rverts;
+    const size_t *i = j->ctx->batch_idx[t];
+    return hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], p) &&
+           hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
+}
+
+/* The first step of thread index of count: set up each triangle t of its
+ * share of the batch into ctx->batch_prep[t], and note in
+ * ctx->batch_ok[k * BATCH + t] whether it meets the bands of thread k
+ * (false also when it draws nothing). */
+static void prepare_share(const struct draw_job *j, int index, int count)
 {
     struct hgl_context *ctx = j->ctx;
-    const struct hgl_rvertex *rv = ctx->rverts;
     size_t lo, hi;
     hgl_pool_range(j->ntris, index, count, &lo, &hi);
     for (size_t t = lo; t < hi; t++) {
-        const size_t *i = ctx->batch_idx[t];
-        int y0, y1;
-        bool rows = hgl_triangle_rows(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &y0, &y1);
+        struct hgl_prepared *p = &ctx->batch_prep[t];
+        const bool ok = prepare(j, t, p);
         for (int k = 0; k < count; k++)
-            ctx->batch_ok[(size_t)k * BATCH + t] = rows && hgl_rows_meet_band(y0, y1, count, k);
+            ctx->batch_ok[(size_t)k * BATCH + t] =
+                ok && hgl_rows_meet_band(p->tri.box.y0, p->tri.box.y1, count, k);
     }
 }
 
@@ -301,23 +309,19 @@ static void raster_job(void *arg, int index, int count)
 {
     const struct draw_job *j = arg;
     struct hgl_context *ctx = j->ctx;
-    const struct hgl_rvertex *rv = ctx->rverts;
-    const bool *mine = NULL; /* one thread: every triangle */
-    if (count > 1) {
-        bin_triangles(j, index, count);
-        hgl_pool_barrier(ctx->pool);
-        mine = ctx->batch_ok + (size_t)index * BATCH;
+    if (count == 1) { /* one thread: set up and draw each in turn */
+        struct hgl_prepared p;
+        for (size_t t = 0; t < j->ntris; t++)
+            if (prepare(j, t, &p))
+                hgl_raster_prepared(j->st, &ctx->fb, &p, 1, 0);
+        return;
     }
-    struct hgl_prepared p;
-    for (size_t t = 0; t < j->ntris; t++) {
-        const size_t *i = ctx->batch_idx[t];
-        if (mine && !mine[t])
-            continue; /* nothing in this thread's rows */
-        if (!hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &p) ||
-            !hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], &p))
-            continue;
-        hgl_raster_prepared(j->st, &ctx->fb, &p, count, index);
-    }
+    prepare_share(j, index, count);
+    hgl_pool_barrier(ctx->pool);
+    const bool *mine = ctx->batch_ok + (size_t)index * BATCH;
+    for (size_t t = 0; t < j->ntris; t++)
+        if (mine[t])
+            hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[t], count, index);
 }
 
 /* Is a batch too small to be worth waking the workers for? */
@@ -342,8 +346,14 @@ static void flush_batch(struct draw_job *j)
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
-    if (pl && !ctx->batch_ok) /* the bins: allocated once, BATCH per thread */
+    if (pl && !ctx->batch_ok) { /* allocated once: the bins, BATCH per thread, and setups */
         ctx->batch_ok = malloc((size_t)ctx->pool_threads * BATCH * sizeof *ctx->batch_ok);
+        ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
+        if (!ctx->batch_prep) {
+            free(ctx->batch_ok);
+            ctx->batch_ok = NULL;
+        }
+    }
     if (pl && ctx->batch_ok && !small_batch(j))
         hgl_pool_run(pl, raster_job, j);
     else

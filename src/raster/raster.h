@@ -202,12 +202,6 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                       struct hgl_tri_setup *tri);
 
-/* The rows [*y0, *y1) of the box hgl_setup_box would find, computed alone
- * (cheaper); false when it would find nothing to draw for a reason seen
- * here (the triangle may still be culled or empty in x). */
-bool hgl_triangle_rows(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
-                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2, int *y0, int *y1);
-
 /* Does the edge (a, b, c) (already sign-adjusted) own pixel centre (px, py)? */
 static inline bool hgl_edge_inside(const double e[3], double px, double py)
 {

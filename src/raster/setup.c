@@ -134,19 +134,6 @@ bool hgl_setup_triangle(const struct hgl_raster_state *st, const struct hgl_rver
     return hgl_setup_box(st, v0, v1, v2, tri) && hgl_setup_finish(st, v0, v1, v2, tri);
 }
 
-bool hgl_triangle_rows(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
-                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2, int *y0, int *y1)
-{
-    const struct hgl_rect clip = st->clip;
-    double V[3][3], lo, hi, iw[3];
-    if (!fold3(st, v0, v1, v2, V) || !blinn_start(V, clip, iw))
-        return false;
-    if (!blinn_axis(V, iw, 1, clip.y0, clip.y1, &lo, &hi))
-        return false;
-    pixel_span(lo, hi, clip.y0, clip.y1, y0, y1);
-    return *y0 < *y1;
-}
-
 bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                    const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                    struct hgl_tri_setup *tri)

@@ -610,36 +610,13 @@ static void test_blinn_box_superset(void **state)
         fail_msg("%d Blinn box failures", bad);
 }
 
-/* What a worker thread decides from hgl_triangle_rows and
- * hgl_rows_meet_band must agree with the full setup: when hgl_setup_box
- * finds a box, the rows alone are found and are exactly the box's rows;
- * when the rows are not found, neither is a box.  And a box meets a
- * thread's bands exactly when one of its rows is in them (brute force). */
-static void test_rows_match_box(void **state)
+/* A box meets a thread's bands (hgl_rows_meet_band, which the threads'
+ * shares of a batch are decided by) exactly when one of its rows is in
+ * them: brute force. */
+static void test_rows_meet_band(void **state)
 {
     (void)state;
     struct rt_rng rng = {0x5e70010};
-    int boxes = 0;
-    for (int iter = 0; iter < 6000; iter++) {
-        struct hgl_raster_state st;
-        random_viewport(&rng, &st, iter);
-        st.cull = (unsigned)(iter % 4);
-        struct hgl_rvertex v[3];
-        random_tri(&rng, iter % 3, v);
-        struct hgl_tri_setup tri;
-        int y0 = -7, y1 = -7;
-        bool rows = hgl_triangle_rows(&st, &v[0], &v[1], &v[2], &y0, &y1);
-        bool box = hgl_setup_box(&st, &v[0], &v[1], &v[2], &tri);
-        if (box) {
-            boxes++;
-            assert_true(rows);
-            assert_int_equal(y0, tri.box.y0);
-            assert_int_equal(y1, tri.box.y1);
-        }
-        if (!rows)
-            assert_false(box);
-    }
-    assert_true(boxes > 1500);
     for (int iter = 0; iter < 20000; iter++) {
         int y0 = (int)rt_int(&rng, 0, 300), y1 = y0 + (int)rt_int(&rng, 1, 100);
         int count = (int)rt_int(&rng, 1, 6), index = (int)rt_int(&rng, 0, count - 1);
@@ -896,7 +873,7 @@ int main(void)
         cmocka_unit_test(test_shared_edge_negation),
         cmocka_unit_test(test_blinn_box_superset),
         cmocka_unit_test(test_blinn_box_tight),
-        cmocka_unit_test(test_rows_match_box),
+        cmocka_unit_test(test_rows_meet_band),
         cmocka_unit_test(test_blinn_trivial_reject),
         cmocka_unit_test(test_blinn_all_behind),
         cmocka_unit_test(test_blinn_point_at_infinity),
