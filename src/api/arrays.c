@@ -66,11 +66,23 @@ static float fetch_color(GLenum type, const void *p, int k)
     }
 }
 
+/* The n components of a GL_FLOAT element p, as they are: what converting
+ * each to double and back (fetch_raw, then hgl_to_float) gives, without
+ * the per-component switch on the type. */
+static inline void fetch_floats(const void *p, int n, float *out)
+{
+    memcpy(out, p, (size_t)n * sizeof *out);
+}
+
 static void array_color(const struct hgl_context *ctx, size_t i, float out[4])
 {
     const struct hgl_array *a = &ctx->color_array;
     const void *p = element(a, i);
     out[3] = 1.0f;
+    if (a->type == GL_FLOAT) {
+        fetch_floats(p, a->size, out);
+        return;
+    }
     for (int k = 0; k < a->size; k++)
         out[k] = fetch_color(a->type, p, k);
 }
@@ -81,6 +93,10 @@ static void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4]
     const void *p = element(a, i);
     out[1] = out[2] = 0.0f;
     out[3] = 1.0f;
+    if (a->type == GL_FLOAT) {
+        fetch_floats(p, a->size, out);
+        return;
+    }
     for (int k = 0; k < a->size; k++)
         out[k] = hgl_to_float(fetch_raw(a->type, p, k));
 }
@@ -89,6 +105,10 @@ static void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
 {
     const struct hgl_array *a = &ctx->normal_array;
     const void *p = element(a, i);
+    if (a->type == GL_FLOAT) {
+        fetch_floats(p, 3, out);
+        return;
+    }
     for (int k = 0; k < 3; k++)
         out[k] = fetch_color(a->type, p, k); /* integer normals map to [-1, 1] like colors */
 }
@@ -130,6 +150,13 @@ static void array_position(const struct hgl_context *ctx, size_t i, double out[4
     const void *p = element(a, i);
     out[2] = 0.0;
     out[3] = 1.0;
+    if (a->type == GL_FLOAT) {
+        float f[4];
+        fetch_floats(p, a->size, f);
+        for (int k = 0; k < a->size; k++)
+            out[k] = f[k];
+        return;
+    }
     for (int k = 0; k < a->size; k++)
         out[k] = fetch_raw(a->type, p, k);
 }
