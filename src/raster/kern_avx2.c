@@ -364,18 +364,22 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         /* hgl_ftex_coords */
         const __m256 sp = _mm256_add_ps(_mm256_set1_ps(c.sp), _mm256_mul_ps(S0, fi));
         const __m256 tp = _mm256_add_ps(_mm256_set1_ps(c.tp), _mm256_mul_ps(T0, fi));
-        const __m256 qp = _mm256_add_ps(_mm256_set1_ps(c.qp), _mm256_mul_ps(Q0, fi));
-        const __m256 iq = _mm256_div_ps(one, qp);
-        const __m256 ss = _mm256_mul_ps(sp, iq), tt = _mm256_mul_ps(tp, iq);
-        const __m256 ux = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S0, _mm256_mul_ps(ss, Q0)), iq), W);
-        const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S1, _mm256_mul_ps(ss, Q1)), iq), W);
-        const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T0, _mm256_mul_ps(tt, Q0)), iq), H);
-        const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T1, _mm256_mul_ps(tt, Q1)), iq), H);
-        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
-        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
-        __m256 l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
-        l = _mm256_max_ps(l, _mm256_set1_ps(c.lmin));
-        l = _mm256_min_ps(l, _mm256_set1_ps(c.lmax));
+        __m256 ss = sp, tt = tp, l = _mm256_set1_ps(c.lam);
+        if (!c.affine) {
+            const __m256 qp = _mm256_add_ps(_mm256_set1_ps(c.qp), _mm256_mul_ps(Q0, fi));
+            const __m256 iq = _mm256_div_ps(one, qp);
+            ss = _mm256_mul_ps(sp, iq);
+            tt = _mm256_mul_ps(tp, iq);
+            const __m256 ux = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S0, _mm256_mul_ps(ss, Q0)), iq), W);
+            const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S1, _mm256_mul_ps(ss, Q1)), iq), W);
+            const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T0, _mm256_mul_ps(tt, Q0)), iq), H);
+            const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T1, _mm256_mul_ps(tt, Q1)), iq), H);
+            const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+            const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+            l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+            l = _mm256_max_ps(l, _mm256_set1_ps(c.lmin));
+            l = _mm256_min_ps(l, _mm256_set1_ps(c.lmax));
+        }
         /* The levels: hgl_ftex_choose's answer for the whole vector when
          * every active lane magnifies, or (*_MIPMAP_LINEAR) every active
          * lane blends the same two levels; else lane by lane, and one
@@ -424,12 +428,16 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         /* hgl_ftex_finish */
         __m256 l1 = _mm256_setzero_ps(), l2 = l1;
         if (f->smooth) {
-            const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c.e[0]), _mm256_mul_ps(_mm256_set1_ps(c.a[0]), fi));
             const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c.e[1]), _mm256_mul_ps(_mm256_set1_ps(c.a[1]), fi));
             const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c.e[2]), _mm256_mul_ps(_mm256_set1_ps(c.a[2]), fi));
-            const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
-            l1 = _mm256_mul_ps(E1, inv);
-            l2 = _mm256_mul_ps(E2, inv);
+            l1 = E1;
+            l2 = E2;
+            if (!c.affine) {
+                const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c.e[0]), _mm256_mul_ps(_mm256_set1_ps(c.a[0]), fi));
+                const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
+                l1 = _mm256_mul_ps(E1, inv);
+                l2 = _mm256_mul_ps(E2, inv);
+            }
         }
         __m256i ch[4];
         for (int k = 0; k < 4; k++) {

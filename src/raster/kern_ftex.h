@@ -18,6 +18,13 @@
  *    its own (below) instead of the C library's;
  *  - bilinear weights and texels (0..255) in float, the environment on
  *    the 0..255 scale and one rounding to 8 bits.
+ * No divide where w is constant: when the three vertices have the same w
+ * and the same q (hgl_ftex_args.affine), the sum of the edge functions is
+ * det / w everywhere, so q interpolates to a constant and s/q, t/q and the
+ * barycentrics are affine in screen space.  Then the planes and edges are
+ * scaled by 1/q and by 1 over the edges' sum at the group's first pixel
+ * (as above), each pixel takes them as they are (no division), and the
+ * level of detail, constant, is found once per chunk.
  * The error this leaves against the exact path is measured by
  * tests/accuracy and the benchmark.
  */
@@ -42,12 +49,46 @@ struct hgl_ftex_chunk {
     float e[3], a[3];         /* edges at the first pixel and x steps, over their sum */
     float w, h;               /* the base level's size (for the level of detail) */
     float lmin, lmax, cmag;   /* GL_TEXTURE_MIN_LOD, MAX_LOD; magnification below cmag */
+    bool affine;              /* hgl_ftex_args.affine */
+    float lam;                /* affine: the clamped level of detail of every pixel */
 };
 
 /* 1 / v when that is a usable scale, else 1. */
 static inline double hgl_ftex_scale(double v)
 {
     return v != 0.0 && isfinite(v) && isfinite(1.0 / v) ? 1.0 / v : 1.0;
+}
+
+/* 2 / ln 2 divided by 1, 3, 5, 7: log2 x = (2 / ln 2) atanh z with
+ * z = (x - 1) / (x + 1), whose series z + z^3/3 + ... with |z| < 0.172
+ * (x in [sqrt(1/2), sqrt(2)]) is within a float ulp after four terms. */
+#define HGL_FTEX_L1 2.8853900817779268f
+#define HGL_FTEX_L3 0.9617966939259756f
+#define HGL_FTEX_L5 0.5770780163555854f
+#define HGL_FTEX_L7 0.4121985831111324f
+#define HGL_FTEX_SQRT2 1.41421356f
+
+/* log2 m for m >= 0: -inf for 0 and subnormals, +inf for +inf and NaN (the
+ * coarsest level, as the exact path takes it). */
+static inline float hgl_ftex_log2(float m)
+{
+    uint32_t b;
+    memcpy(&b, &m, sizeof b);
+    int e = (int)(b >> 23 & 0xffu) - 127;
+    const uint32_t mb = (b & 0x7fffffu) | 0x3f800000u;
+    float x;
+    memcpy(&x, &mb, sizeof x);
+    if (x > HGL_FTEX_SQRT2) {
+        x = x * 0.5f;
+        e = e + 1;
+    }
+    const float z = (x - 1.0f) / (x + 1.0f), z2 = z * z;
+    float l = (float)e + z * (HGL_FTEX_L1 + z2 * (HGL_FTEX_L3 + z2 * (HGL_FTEX_L5 + z2 * HGL_FTEX_L7)));
+    if (!(m >= FLT_MIN))
+        l = m != m ? INFINITY : -INFINITY;
+    if (m == INFINITY)
+        l = INFINITY;
+    return l;
 }
 
 /* The starting values are those of the first pixel of the aligned group of
@@ -84,44 +125,27 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
     c->lmin = hgl_to_float(sm->min_lod);
     c->lmax = hgl_to_float(sm->max_lod);
     c->cmag = (float)hgl_texture_mag_c(sm);
-}
-
-/* 2 / ln 2 divided by 1, 3, 5, 7: log2 x = (2 / ln 2) atanh z with
- * z = (x - 1) / (x + 1), whose series z + z^3/3 + ... with |z| < 0.172
- * (x in [sqrt(1/2), sqrt(2)]) is within a float ulp after four terms. */
-#define HGL_FTEX_L1 2.8853900817779268f
-#define HGL_FTEX_L3 0.9617966939259756f
-#define HGL_FTEX_L5 0.5770780163555854f
-#define HGL_FTEX_L7 0.4121985831111324f
-#define HGL_FTEX_SQRT2 1.41421356f
-
-/* log2 m for m >= 0: -inf for 0 and subnormals, +inf for +inf and NaN (the
- * coarsest level, as the exact path takes it). */
-static inline float hgl_ftex_log2(float m)
-{
-    uint32_t b;
-    memcpy(&b, &m, sizeof b);
-    int e = (int)(b >> 23 & 0xffu) - 127;
-    const uint32_t mb = (b & 0x7fffffu) | 0x3f800000u;
-    float x;
-    memcpy(&x, &mb, sizeof x);
-    if (x > HGL_FTEX_SQRT2) {
-        x = x * 0.5f;
-        e = e + 1;
+    c->affine = f->affine;
+    c->lam = 0.0f;
+    if (f->affine) { /* the derivatives of hgl_ftex_coords with Q_x = Q_y = 0, q = 1 */
+        const float ux = c->S0 * c->w, uy = c->S1 * c->w, vx = c->T0 * c->h, vy = c->T1 * c->h;
+        const float A = ux * ux + vx * vx, B = uy * uy + vy * vy;
+        float l = 0.5f * hgl_ftex_log2(A > B ? A : B);
+        l = l > c->lmin ? l : c->lmin;
+        c->lam = l < c->lmax ? l : c->lmax;
     }
-    const float z = (x - 1.0f) / (x + 1.0f), z2 = z * z;
-    float l = (float)e + z * (HGL_FTEX_L1 + z2 * (HGL_FTEX_L3 + z2 * (HGL_FTEX_L5 + z2 * HGL_FTEX_L7)));
-    if (!(m >= FLT_MIN))
-        l = m != m ? INFINITY : -INFINITY;
-    if (m == INFINITY)
-        l = INFINITY;
-    return l;
 }
 
 /* s/q, t/q and the clamped level of detail at step i of the chunk. */
 static inline void hgl_ftex_coords(const struct hgl_ftex_chunk *c, float fi, float *s, float *t,
                                    float *lambda)
 {
+    if (c->affine) {
+        *s = c->sp + c->S0 * fi;
+        *t = c->tp + c->T0 * fi;
+        *lambda = c->lam;
+        return;
+    }
     const float sp = c->sp + c->S0 * fi, tp = c->tp + c->T0 * fi, qp = c->qp + c->Q0 * fi;
     const float iq = 1.0f / qp;
     const float ss = sp * iq, tt = tp * iq;
@@ -247,9 +271,14 @@ static inline void hgl_ftex_finish(const struct hgl_ftex_args *f, const struct h
     if (f->smooth) {
         const float E0 = c->e[0] + c->a[0] * fi, E1 = c->e[1] + c->a[1] * fi,
                     E2 = c->e[2] + c->a[2] * fi;
-        const float inv = 1.0f / (E0 + E1 + E2);
-        l1 = E1 * inv;
-        l2 = E2 * inv;
+        if (c->affine) { /* the edges' sum is 1 throughout */
+            l1 = E1;
+            l2 = E2;
+        } else {
+            const float inv = 1.0f / (E0 + E1 + E2);
+            l1 = E1 * inv;
+            l2 = E2 * inv;
+        }
     }
     for (int k = 0; k < 4; k++) {
         const float cf = f->smooth ? f->c0[k] + l1 * f->d1[k] + l2 * f->d2[k] : f->c0[k];

@@ -306,18 +306,22 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
         /* hgl_ftex_coords */
         const __m128 sp = _mm_add_ps(_mm_set1_ps(c.sp), _mm_mul_ps(S0, fi));
         const __m128 tp = _mm_add_ps(_mm_set1_ps(c.tp), _mm_mul_ps(T0, fi));
-        const __m128 qp = _mm_add_ps(_mm_set1_ps(c.qp), _mm_mul_ps(Q0, fi));
-        const __m128 iq = _mm_div_ps(one, qp);
-        const __m128 ss = _mm_mul_ps(sp, iq), tt = _mm_mul_ps(tp, iq);
-        const __m128 ux = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S0, _mm_mul_ps(ss, Q0)), iq), W);
-        const __m128 uy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S1, _mm_mul_ps(ss, Q1)), iq), W);
-        const __m128 vx = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T0, _mm_mul_ps(tt, Q0)), iq), H);
-        const __m128 vy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T1, _mm_mul_ps(tt, Q1)), iq), H);
-        const __m128 A = _mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(vx, vx));
-        const __m128 B = _mm_add_ps(_mm_mul_ps(uy, uy), _mm_mul_ps(vy, vy));
-        __m128 l = _mm_mul_ps(_mm_set1_ps(0.5f), ftex_log2_sse2(_mm_max_ps(A, B)));
-        l = _mm_max_ps(l, _mm_set1_ps(c.lmin));
-        l = _mm_min_ps(l, _mm_set1_ps(c.lmax));
+        __m128 ss = sp, tt = tp, l = _mm_set1_ps(c.lam);
+        if (!c.affine) {
+            const __m128 qp = _mm_add_ps(_mm_set1_ps(c.qp), _mm_mul_ps(Q0, fi));
+            const __m128 iq = _mm_div_ps(one, qp);
+            ss = _mm_mul_ps(sp, iq);
+            tt = _mm_mul_ps(tp, iq);
+            const __m128 ux = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S0, _mm_mul_ps(ss, Q0)), iq), W);
+            const __m128 uy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(S1, _mm_mul_ps(ss, Q1)), iq), W);
+            const __m128 vx = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T0, _mm_mul_ps(tt, Q0)), iq), H);
+            const __m128 vy = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(T1, _mm_mul_ps(tt, Q1)), iq), H);
+            const __m128 A = _mm_add_ps(_mm_mul_ps(ux, ux), _mm_mul_ps(vx, vx));
+            const __m128 B = _mm_add_ps(_mm_mul_ps(uy, uy), _mm_mul_ps(vy, vy));
+            l = _mm_mul_ps(_mm_set1_ps(0.5f), ftex_log2_sse2(_mm_max_ps(A, B)));
+            l = _mm_max_ps(l, _mm_set1_ps(c.lmin));
+            l = _mm_min_ps(l, _mm_set1_ps(c.lmax));
+        }
         /* The levels: as in the AVX2 version, one answer for the whole
          * vector when every active lane magnifies or (*_MIPMAP_LINEAR)
          * blends the same two levels; else lane by lane, and one vector only
@@ -365,12 +369,16 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
         /* hgl_ftex_finish */
         __m128 l1 = _mm_setzero_ps(), l2 = l1;
         if (f->smooth) {
-            const __m128 E0 = _mm_add_ps(_mm_set1_ps(c.e[0]), _mm_mul_ps(_mm_set1_ps(c.a[0]), fi));
             const __m128 E1 = _mm_add_ps(_mm_set1_ps(c.e[1]), _mm_mul_ps(_mm_set1_ps(c.a[1]), fi));
             const __m128 E2 = _mm_add_ps(_mm_set1_ps(c.e[2]), _mm_mul_ps(_mm_set1_ps(c.a[2]), fi));
-            const __m128 inv = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(E0, E1), E2));
-            l1 = _mm_mul_ps(E1, inv);
-            l2 = _mm_mul_ps(E2, inv);
+            l1 = E1;
+            l2 = E2;
+            if (!c.affine) {
+                const __m128 E0 = _mm_add_ps(_mm_set1_ps(c.e[0]), _mm_mul_ps(_mm_set1_ps(c.a[0]), fi));
+                const __m128 inv = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(E0, E1), E2));
+                l1 = _mm_mul_ps(E1, inv);
+                l2 = _mm_mul_ps(E2, inv);
+            }
         }
         __m128i ch[4];
         for (int k = 0; k < 4; k++) {

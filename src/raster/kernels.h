@@ -83,6 +83,7 @@ struct hgl_ftex_args {
     double a[3], r[3];        /* the edges, as in hgl_color_args (smooth color) */
     bool smooth;              /* c0 + l1 d1 + l2 d2, else c0 */
     bool replace;             /* REPLACE, else MODULATE */
+    bool affine;              /* w and q equal at the three vertices (kern_ftex.h) */
     float c0[4], d1[4], d2[4];
 };
 

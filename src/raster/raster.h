@@ -217,6 +217,7 @@ struct hgl_prepared {
     double flat_color[4];
     uint8_t flat_rgba[4];
     double S[3], T[3], Q[3];       /* texture planes: sum s_i e_i, t_i e_i, q_i e_i */
+    bool tex_affine;               /* w and q equal at the vertices: S/Q affine on screen */
 };
 
 /* Rows are shared out between threads in bands of this many rows. */

@@ -312,6 +312,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         fa.Q[1] = t->p->Q[1];
         fa.smooth = smooth;
         fa.replace = st->texenv == HGL_ENV_REPLACE;
+        fa.affine = t->p->tex_affine;
         for (int k = 0; k < 3; k++)
             fa.a[k] = tri->e[k][0];
         for (int k = 0; k < 4; k++) {
@@ -578,6 +579,10 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
         }
     if (st->sampler) {
         const struct hgl_rvertex *vs[3] = {v0, v1, v2};
+        /* (then the sum of the edge functions is det / w throughout, and
+         * Q is q times it) */
+        p->tex_affine = v0->clip[3] == v1->clip[3] && v1->clip[3] == v2->clip[3] &&
+                        v0->attr[7] == v1->attr[7] && v1->attr[7] == v2->attr[7];
         for (int k = 0; k < 3; k++) {
             p->S[k] = p->T[k] = p->Q[k] = 0.0;
             for (int i = 0; i < 3; i++) {

@@ -32,7 +32,7 @@
 
 /* filter GL_LINEAR_MIPMAP_LINEAR: mipmapped noise (below), GL_MODULATE
  * of smooth vertex colors. */
-static void render(GLenum hint, GLenum filter, unsigned char *out)
+static void render_scene(GLenum hint, GLenum filter, int facing, unsigned char *out)
 {
     const int mip = filter == GL_LINEAR_MIPMAP_LINEAR;
     static unsigned char buf[W * H * 4];
@@ -83,6 +83,36 @@ static void render(GLenum hint, GLenum filter, unsigned char *out)
      * row, where the 8-pixel spans are exact, so the roll is what makes
      * this the hard case. */
     glRotatef(35.0f, 0.0f, 0.0f, 1.0f);
+    if (facing) {
+        /* Triangles facing the eye (each at one depth: w is the same at
+         * its three vertices), minified a little more with distance, their
+         * colors smooth: the float stage's no-divide case. */
+        unsigned s = 777u;
+        glBegin(GL_TRIANGLES);
+        for (int i = 0; i < 60; i++) {
+            s = s * 1664525u + 1013904223u;
+            const float z = -0.5f - 4.0f * (float)(s >> 8) / 16777216.0f;
+            for (int k = 0; k < 3; k++) {
+                float r[5];
+                for (int j = 0; j < 5; j++) {
+                    s = s * 1664525u + 1013904223u;
+                    r[j] = (float)(s >> 8) / 16777216.0f;
+                }
+                glColor3f(r[0], r[1], r[2]);
+                glTexCoord2f(r[3] * 3.0f, r[4] * 3.0f);
+                s = s * 1664525u + 1013904223u;
+                const float x = ((float)(s >> 8) / 16777216.0f - 0.5f) * -z * 2.4f;
+                s = s * 1664525u + 1013904223u;
+                const float y = ((float)(s >> 8) / 16777216.0f - 0.5f) * -z * 1.8f;
+                glVertex3f(x, y, z);
+            }
+        }
+        glEnd();
+        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, out);
+        assert_int_equal(glGetError(), GL_NO_ERROR);
+        OSMesaDestroyContext(c);
+        return;
+    }
     /* A floor from z = -0.2 to z = -60: one texture across, so that texel
      * coordinates stay below 256 and decode without wrapping. */
     glBegin(GL_QUADS);
@@ -99,6 +129,11 @@ static void render(GLenum hint, GLenum filter, unsigned char *out)
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, out);
     assert_int_equal(glGetError(), GL_NO_ERROR);
     OSMesaDestroyContext(c);
+}
+
+static void render(GLenum hint, GLenum filter, unsigned char *out)
+{
+    render_scene(hint, filter, 0, out);
 }
 
 static void test_fastest_texel_error(void **state)
@@ -184,12 +219,31 @@ static void test_fastest_trilinear(void **state)
     assert_true(d.worst <= MAX_TRILINEAR_ERR);
 }
 
+/* The same for triangles of constant w, where the float stage takes s/q,
+ * t/q and the colors' barycentrics as affine (no division per pixel) and
+ * one level of detail per triangle: held to the same bounds. */
+static void test_fastest_facing(void **state)
+{
+    (void)state;
+    static unsigned char nicest[W * H * 4], fastest[W * H * 4];
+    render_scene(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, 1, nicest);
+    render_scene(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, 1, fastest);
+    const struct diff d = compare(nicest, fastest);
+    printf("GL_FASTEST, facing triangles (constant w), LINEAR_MIPMAP_LINEAR, MODULATE: PSNR "
+           "%.1f dB against GL_NICEST, %.3f%% of channels off by more than 1, worst %d\n",
+           d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
+    assert_true(d.drawn > W * H);
+    assert_true(d.psnr > MIN_TRILINEAR_PSNR);
+    assert_true(d.worst <= MAX_TRILINEAR_ERR);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fastest_texel_error),
         cmocka_unit_test(test_fastest_psnr),
         cmocka_unit_test(test_fastest_trilinear),
+        cmocka_unit_test(test_fastest_facing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

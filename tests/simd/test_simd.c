@@ -210,6 +210,7 @@ static void ftex_random_args(struct hgl_ftex_args *a, const struct hgl_sampler *
     }
     a->smooth = next() % 2;
     a->replace = next() % 3 == 0;
+    a->affine = next() % 3 == 0; /* (its formulas on any planes) */
     for (int k = 0; k < 4; k++) {
         a->c0[k] = (float)(urand() * 1.2 - 0.1);
         a->d1[k] = (float)(urand() * 2 - 1);
@@ -271,13 +272,16 @@ static void test_c_ftex_formula(void **state)
     sm.pot_repeat = true;
     long checked = 0, exact = 0;
     for (int it = 0; it < 3000; it++) {
-        struct hgl_ftex_args a = {.sm = &sm, .smooth = true, .replace = false};
+        /* every third one a triangle of constant w and q (a.affine): then
+         * q and the edges' sum are constant along the row, as there */
+        const bool affine = it % 3 == 0;
+        struct hgl_ftex_args a = {.sm = &sm, .smooth = true, .replace = false, .affine = affine};
         /* planes of a triangle in front of the eye: q > 0 over the chunk */
         a.S[0] = (urand() * 2 - 1) * 0.05;
         a.S[1] = (urand() * 2 - 1) * 0.05;
         a.T[0] = (urand() * 2 - 1) * 0.05;
         a.T[1] = (urand() * 2 - 1) * 0.05;
-        a.Q[0] = (urand() * 2 - 1) * 0.002;
+        a.Q[0] = affine ? 0.0 : (urand() * 2 - 1) * 0.002;
         a.Q[1] = 0.0;
         a.rs = (urand() * 2 - 1) * 20;
         a.rt = (urand() * 2 - 1) * 20;
@@ -286,6 +290,8 @@ static void test_c_ftex_formula(void **state)
             a.a[e] = (urand() * 2 - 1) * 0.001;
             a.r[e] = 0.2 + urand();
         }
+        if (affine)
+            a.a[2] = -a.a[0] - a.a[1]; /* (to a rounding: the check takes the sum as it is) */
         for (int k = 0; k < 4; k++) {
             a.c0[k] = (float)urand();
             a.d1[k] = (float)(urand() - a.c0[k]);
@@ -493,6 +499,27 @@ static void random_tris(unsigned seed, int n, float size, bool wild)
     glEnd();
 }
 
+/* n triangles each parallel to the image plane (one z for its vertices). */
+static void facing_tris(unsigned seed, int n)
+{
+    unsigned s = seed;
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < n; i++) {
+        const float cx = lcg(&s) * 1.6f - 0.8f;
+        const float cy = lcg(&s) * 1.2f - 0.6f;
+        const float z = lcg(&s) - 0.5f;
+        for (int k = 0; k < 3; k++) {
+            float r[8];
+            for (int j = 0; j < 8; j++)
+                r[j] = lcg(&s);
+            glColor4fv(r);
+            glTexCoord2f(r[4] * 3.0f - 1.0f, r[5] * 3.0f - 1.0f);
+            glVertex3f(cx + (r[6] - 0.5f) * 0.8f, cy + (r[7] - 0.5f) * 0.8f, z);
+        }
+    }
+    glEnd();
+}
+
 static void quads(void)
 {
     glBegin(GL_QUADS);
@@ -611,6 +638,11 @@ static void scene(int k)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        /* and triangles facing the eye, each at one depth (constant w: the
+         * stage's no-divide case), smooth and trilinear */
+        glLoadIdentity();
+        glTranslatef(0, 0, -1.5f);
+        facing_tris(48, 150);
         break;
     }
     default: /* stacked textured quads: whole chunks hidden */
