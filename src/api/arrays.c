@@ -29,7 +29,7 @@ static size_t type_size(GLenum type)
     }
 }
 
-static const void *element(const struct hgl_array *a, size_t i)
+static inline const void *element(const struct hgl_array *a, size_t i)
 {
     size_t stride = a->stride ? (size_t)a->stride : (size_t)a->size * type_size(a->type);
     return (const char *)a->ptr + i * stride;
@@ -71,10 +71,15 @@ static float fetch_color(GLenum type, const void *p, int k)
  * the per-component switch on the type. */
 static inline void fetch_floats(const void *p, int n, float *out)
 {
-    memcpy(out, p, (size_t)n * sizeof *out);
+    switch (n) { /* (copies of a constant size, inline) */
+    case 1: memcpy(out, p, 1 * sizeof *out); break;
+    case 2: memcpy(out, p, 2 * sizeof *out); break;
+    case 3: memcpy(out, p, 3 * sizeof *out); break;
+    default: memcpy(out, p, 4 * sizeof *out); break;
+    }
 }
 
-static void array_color(const struct hgl_context *ctx, size_t i, float out[4])
+static inline void array_color(const struct hgl_context *ctx, size_t i, float out[4])
 {
     const struct hgl_array *a = &ctx->color_array;
     const void *p = element(a, i);
@@ -87,7 +92,7 @@ static void array_color(const struct hgl_context *ctx, size_t i, float out[4])
         out[k] = fetch_color(a->type, p, k);
 }
 
-static void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4])
+static inline void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4])
 {
     const struct hgl_array *a = &ctx->texcoord_array;
     const void *p = element(a, i);
@@ -101,7 +106,7 @@ static void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4]
         out[k] = hgl_to_float(fetch_raw(a->type, p, k));
 }
 
-static void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
+static inline void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
 {
     const struct hgl_array *a = &ctx->normal_array;
     const void *p = element(a, i);
@@ -115,7 +120,7 @@ static void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
 
 /* The color, texture coordinate and normal of element i from the enabled
  * arrays (the others are left as they are). */
-static void array_values(const struct hgl_context *ctx, size_t i, float color[4], float tc[4],
+static inline void array_values(const struct hgl_context *ctx, size_t i, float color[4], float tc[4],
                          float normal[3])
 {
     if (ctx->color_array.enabled)
@@ -144,7 +149,7 @@ static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], 
         ctx->current_index = hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
 }
 
-static void array_position(const struct hgl_context *ctx, size_t i, double out[4])
+static inline void array_position(const struct hgl_context *ctx, size_t i, double out[4])
 {
     const struct hgl_array *a = &ctx->vertex_array;
     const void *p = element(a, i);
@@ -413,7 +418,7 @@ GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
  * The context is only read, so threads can gather at once: the edge flag an
  * element gives is its vertex's alone (the current edge flag after a draw is
  * what it was before), and the current index is left to the caller. */
-static void gather_element(const struct hgl_context *ctx, size_t i, struct hgl_vertex *v)
+static inline void gather_element(const struct hgl_context *ctx, size_t i, struct hgl_vertex *v)
 {
     array_position(ctx, i, v->obj);
     memcpy(v->color, ctx->current_color, sizeof v->color);
