@@ -483,21 +483,58 @@ static void gather_job(void *arg, int index, int count)
     }
 }
 
+/* Independent primitives of a long draw go through in pieces of this many
+ * elements (a multiple of 1, 2, 3 and 4), gathered, transformed and drawn
+ * one after the other: each piece's vertices are still in the cache when
+ * they are transformed and set up, where a whole draw's would have gone out
+ * to memory and back between the steps.  The pieces draw the same
+ * primitives in the same order. */
+#define PIECE 12288
+
+static bool independent(enum hgl_prim prim)
+{
+    return prim == HGL_PRIM_POINTS || prim == HGL_PRIM_LINES || prim == HGL_PRIM_TRIANGLES ||
+           prim == HGL_PRIM_QUADS;
+}
+
+/* Index array entries from k on. */
+static const void *indices_from(const void *indices, GLenum itype, size_t k)
+{
+    if (!indices)
+        return NULL;
+    const size_t size = itype == GL_UNSIGNED_BYTE ? 1 : itype == GL_UNSIGNED_SHORT ? 2 : 4;
+    return (const char *)indices + k * size;
+}
+
+/* What a draw leaves in the context, from its last element: the index
+ * array's current index, and with the vertex cache (slot) the color
+ * material of the last vertex (which the cache's copies did not track). */
+static void leave_current(struct hgl_context *ctx, size_t count, const void *indices,
+                          GLenum itype, size_t first, bool slot)
+{
+    /* the index array leaves the current index at the last element's */
+    if (ctx->index_array.enabled) {
+        const struct hgl_array *a = &ctx->index_array;
+        size_t last = draw_element(indices, itype, first, count - 1);
+        ctx->current_index = hgl_to_float(fetch_raw(a->type, element(a, last), 0));
+    }
+    /* lighting with color material leaves the material at the last
+     * vertex's color, copied or not */
+    if (slot && ctx->lighting_enabled && ctx->color_material) {
+        float c[4]; /* (the vertices hold their lit colors by now) */
+        memcpy(c, ctx->current_color, sizeof c);
+        if (ctx->color_array.enabled)
+            array_color(ctx, draw_element(indices, itype, 0, count - 1), c);
+        hgl_track_color_material(ctx, c);
+    }
+}
+
 /* Gather elements idx(0..count-1) into the vertex buffer and draw. */
 static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
                           const void *indices, GLenum itype, size_t first)
 {
     if (!ctx->vertex_array.enabled || count == 0)
         return;
-    if (count > ctx->cap_verts) {
-        struct hgl_vertex *p = count > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->verts, count * sizeof *p);
-        if (!p) {
-            hgl_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        ctx->verts = p;
-        ctx->cap_verts = count;
-    }
     /* Lighting changes the context as it goes (the color material, a cached
      * matrix): the elements are gathered in parallel only without it. */
     struct hgl_pool *pool = NULL;
@@ -530,31 +567,38 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
             }
         }
     }
-    if (slot && pool) { /* the first uses, for the threads to read */
-        for (size_t k = 0; k < count; k++) {
-            size_t i = draw_element(indices, itype, 0, k);
-            if (slot[i] == UINT32_MAX)
-                slot[i] = (uint32_t)k;
+    const size_t piece = !slot && independent(prim) && count > PIECE ? PIECE : count;
+    if (piece > ctx->cap_verts) {
+        struct hgl_vertex *p = piece > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->verts, piece * sizeof *p);
+        if (!p) {
+            hgl_error(ctx, GL_OUT_OF_MEMORY);
+            return;
         }
+        ctx->verts = p;
+        ctx->cap_verts = piece;
     }
-    struct gather_job job = {ctx, count, first, indices, itype, slot};
-    hgl_pool_run(pool, gather_job, &job);
-    /* the index array leaves the current index at the last element's */
-    if (ctx->index_array.enabled) {
-        const struct hgl_array *a = &ctx->index_array;
-        size_t last = draw_element(indices, itype, first, count - 1);
-        ctx->current_index = hgl_to_float(fetch_raw(a->type, element(a, last), 0));
+    if (piece < count) {
+        for (size_t k = 0; k < count; k += piece) {
+            const size_t m = count - k < piece ? count - k : piece;
+            struct gather_job job = {ctx, m, indices ? 0 : first + k, indices_from(indices, itype, k),
+                                     itype, NULL};
+            hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);
+            hgl_draw_vertices(ctx, prim, ctx->verts, m);
+        }
+        leave_current(ctx, count, indices, itype, first, false);
+    } else {
+        if (slot && pool) { /* the first uses, for the threads to read */
+            for (size_t k = 0; k < count; k++) {
+                size_t i = draw_element(indices, itype, 0, k);
+                if (slot[i] == UINT32_MAX)
+                    slot[i] = (uint32_t)k;
+            }
+        }
+        struct gather_job job = {ctx, count, first, indices, itype, slot};
+        hgl_pool_run(pool, gather_job, &job);
+        leave_current(ctx, count, indices, itype, first, slot != NULL);
+        hgl_draw_vertices(ctx, prim, ctx->verts, count);
     }
-    /* lighting with color material leaves the material at the last
-     * vertex's color, copied or not */
-    if (slot && ctx->lighting_enabled && ctx->color_material) {
-        float c[4]; /* (the vertices hold their lit colors by now) */
-        memcpy(c, ctx->current_color, sizeof c);
-        if (ctx->color_array.enabled)
-            array_color(ctx, draw_element(indices, itype, 0, count - 1), c);
-        hgl_track_color_material(ctx, c);
-    }
-    hgl_draw_vertices(ctx, prim, ctx->verts, count);
 }
 
 GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)

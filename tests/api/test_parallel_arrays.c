@@ -6,7 +6,9 @@
  * by one with glArrayElement between glBegin and glEnd (spec 2.8 defines
  * glDrawArrays and glDrawElements so).  The current attributes after the
  * draw are checked against what was set before it; the current index, which
- * the index array sets element by element, is the last element's.
+ * the index array sets element by element, is the last element's.  Draws
+ * longer than 12288 elements of independent primitives go through in
+ * pieces (src/api/arrays.c): the arrays scenes here are longer.
  */
 #include "api_util.h"
 
@@ -20,6 +22,7 @@ static GLubyte col[NV][4];
 static GLboolean edge[NV];
 static GLshort cindex[NV];
 static GLuint grid_idx[(G - 1) * (G - 1) * 6];
+static GLushort grid_idx16[(G - 1) * (G - 1) * 6];
 
 static unsigned rng = 12345u;
 static double frand(void)
@@ -58,6 +61,8 @@ static void make_triangles(void)
             grid_idx[n++] = a; grid_idx[n++] = b; grid_idx[n++] = d;
             grid_idx[n++] = a; grid_idx[n++] = d; grid_idx[n++] = c;
         }
+    for (int k = 0; k < n; k++)
+        grid_idx16[k] = (GLushort)grid_idx[k];
 }
 
 enum scene {
@@ -66,11 +71,13 @@ enum scene {
     OUTLINES,       /* glPolygonMode GL_LINE: the edge flag array picks the edges */
     INDEX,          /* the index and edge flag arrays, filled */
     LIT_ELEMENTS,   /* lighting with color material (gathered on one thread) */
+    INDEX_ELEMENTS, /* the index array with glDrawElements (GLushort): no vertex sharing */
+    LIT_ARRAYS,     /* lighting with color material, glDrawArrays */
     NSCENES
 };
 
 static const char *const scene_names[NSCENES] = {"arrays", "elements", "outlines", "index",
-                                                 "lit_elements"};
+                                                 "lit_elements", "index_elements", "lit_arrays"};
 
 struct result {
     unsigned char color[S * S * 4];
@@ -146,11 +153,11 @@ static void draw(enum scene sc, bool immediate, struct result *r)
     glEnableClientState(GL_NORMAL_ARRAY);
     if (sc == OUTLINES || sc == INDEX)
         glEnableClientState(GL_EDGE_FLAG_ARRAY);
-    if (sc == INDEX)
+    if (sc == INDEX || sc == INDEX_ELEMENTS)
         glEnableClientState(GL_INDEX_ARRAY);
     if (sc == OUTLINES)
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    if (sc == LIT_ELEMENTS) {
+    if (sc == LIT_ELEMENTS || sc == LIT_ARRAYS) {
         glEnable(GL_LIGHTING);
         glEnable(GL_LIGHT0);
         glEnable(GL_NORMALIZE);
@@ -158,10 +165,12 @@ static void draw(enum scene sc, bool immediate, struct result *r)
         glEnable(GL_COLOR_MATERIAL);
     }
 
-    const bool elements = sc == ELEMENTS || sc == LIT_ELEMENTS;
+    const bool elements = sc == ELEMENTS || sc == LIT_ELEMENTS || sc == INDEX_ELEMENTS;
     const GLsizei count = elements ? (GLsizei)(sizeof grid_idx / sizeof grid_idx[0]) : NV;
     if (!immediate) {
-        if (elements)
+        if (sc == INDEX_ELEMENTS)
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, grid_idx16);
+        else if (elements)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, grid_idx);
         else
             glDrawArrays(GL_TRIANGLES, 0, count);
@@ -236,15 +245,30 @@ static void run_scene(enum scene sc)
         assert_memory_equal(r->current_texcoord, before_texcoord, sizeof before_texcoord);
         assert_memory_equal(r->current_normal, before_normal, sizeof before_normal);
         assert_int_equal(r->current_edge_flag, GL_FALSE);
-        assert_true(r->current_index == (sc == INDEX ? (GLfloat)cindex[NV - 1] : before_index));
+        const GLuint last = grid_idx[sizeof grid_idx / sizeof grid_idx[0] - 1];
+        assert_true(r->current_index == (sc == INDEX            ? (GLfloat)cindex[NV - 1]
+                                         : sc == INDEX_ELEMENTS ? (GLfloat)cindex[last]
+                                                                : before_index));
         assert_memory_equal(r->material, one->material, sizeof r->material);
     }
     /* color material: the material is the last element's color */
-    if (sc == LIT_ELEMENTS) {
-        GLuint last = grid_idx[sizeof grid_idx / sizeof grid_idx[0] - 1];
+    if (sc == LIT_ELEMENTS || sc == LIT_ARRAYS) {
+        GLuint last = sc == LIT_ARRAYS ? NV - 1 : grid_idx[sizeof grid_idx / sizeof grid_idx[0] - 1];
         for (int c = 0; c < 4; c++)
             assert_true(fabsf(one->material[c] - col[last][c] / 255.0f) < 1e-6f);
     }
+}
+
+static void test_index_elements(void **state)
+{
+    (void)state;
+    run_scene(INDEX_ELEMENTS);
+}
+
+static void test_lit_arrays(void **state)
+{
+    (void)state;
+    run_scene(LIT_ARRAYS);
 }
 
 static void test_draw_arrays(void **state)
@@ -330,6 +354,8 @@ int main(void)
         cmocka_unit_test(test_outlines_edge_flags),
         cmocka_unit_test(test_index_array),
         cmocka_unit_test(test_lit_elements),
+        cmocka_unit_test(test_index_elements),
+        cmocka_unit_test(test_lit_arrays),
         cmocka_unit_test(test_feedback),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
