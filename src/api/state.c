@@ -6,6 +6,7 @@
  */
 #include "api/api.h"
 #include "api/dlist.h"
+#include "raster/pool.h"
 
 #include <math.h>
 
@@ -130,6 +131,49 @@ struct hgl_rect hgl_scissor_rect(const struct hgl_context *ctx, struct hgl_rect 
     return r;
 }
 
+/* A clear of the color, depth and stencil buffers: each thread clears the
+ * rows of its bands (HGL_BAND_ROWS, as the triangles are shared out), all
+ * three buffers in one pass, so that the rows a thread draws next are the
+ * ones its own clear brought into its cache. */
+#define CLEAR_PARALLEL_MIN 65536 /* pixels: fewer are cleared on the calling thread */
+
+struct clear_job {
+    struct hgl_framebuffer *fb;
+    struct hgl_rect r;
+    bool color, depth, stencil;
+    uint8_t rgba[4];
+    unsigned color_mask;
+    uint32_t z;
+    uint8_t s, s_mask;
+};
+
+static void clear_rows(const struct clear_job *j, struct hgl_rect r)
+{
+    if (j->color)
+        hgl_fb_clear_color(j->fb, r, j->rgba, j->color_mask);
+    if (j->depth)
+        hgl_fb_clear_depth(j->fb, r, j->z);
+    if (j->stencil)
+        hgl_fb_clear_stencil(j->fb, r, j->s, j->s_mask);
+}
+
+static void clear_job(void *arg, int index, int count)
+{
+    const struct clear_job *j = arg;
+    if (count == 1) {
+        clear_rows(j, j->r);
+        return;
+    }
+    for (int b = j->r.y0 / HGL_BAND_ROWS; b * HGL_BAND_ROWS < j->r.y1; b++) {
+        if (b % count != index)
+            continue;
+        struct hgl_rect r = j->r;
+        r.y0 = b * HGL_BAND_ROWS > r.y0 ? b * HGL_BAND_ROWS : r.y0;
+        r.y1 = (b + 1) * HGL_BAND_ROWS < r.y1 ? (b + 1) * HGL_BAND_ROWS : r.y1;
+        clear_rows(j, r);
+    }
+}
+
 GLAPI void GLAPIENTRY glClear(GLbitfield mask)
 {
     HGL_GET_CONTEXT(HGL_NOTHING);
@@ -140,23 +184,32 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     HGL_CHECK(mask & ~valid, GL_INVALID_VALUE, HGL_NOTHING);
     if (ctx->render_mode != GL_RENDER)
         return; /* selection and feedback write no pixels */
-    struct hgl_rect r = hgl_clear_rect(ctx);
+    struct clear_job j = {.fb = &ctx->fb, .r = hgl_clear_rect(ctx)};
     if (mask & GL_COLOR_BUFFER_BIT) {
-        uint8_t rgba[4];
+        j.color = true;
         for (int c = 0; c < 4; c++)
-            rgba[c] = (uint8_t)floor(ctx->clear_color[c] * 255.0 + 0.5);
-        unsigned cm = 0;
+            j.rgba[c] = (uint8_t)floor(ctx->clear_color[c] * 255.0 + 0.5);
         for (int c = 0; c < 4; c++)
-            cm |= ctx->color_mask[c] && ctx->draw_buffer != GL_NONE ? 1u << c : 0u;
+            j.color_mask |= ctx->color_mask[c] && ctx->draw_buffer != GL_NONE ? 1u << c : 0u;
         if (ctx->fb.no_alpha)
-            cm &= ~8u; /* no alpha buffer: its 255 is never overwritten */
-        hgl_fb_clear_color(&ctx->fb, r, rgba, cm);
+            j.color_mask &= ~8u; /* no alpha buffer: its 255 is never overwritten */
     }
-    if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth_mask)
-        hgl_fb_clear_depth(&ctx->fb, r, hgl_fb_depth_value(&ctx->fb, ctx->clear_depth));
-    if (mask & GL_STENCIL_BUFFER_BIT)
-        hgl_fb_clear_stencil(&ctx->fb, r, (uint8_t)ctx->clear_stencil,
-                             (uint8_t)ctx->stencil_writemask);
+    if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth_mask) {
+        j.depth = true;
+        j.z = hgl_fb_depth_value(&ctx->fb, ctx->clear_depth);
+    }
+    if (mask & GL_STENCIL_BUFFER_BIT) {
+        j.stencil = true;
+        j.s = (uint8_t)ctx->clear_stencil;
+        j.s_mask = (uint8_t)ctx->stencil_writemask;
+    }
+    const struct hgl_rect r = j.r;
+    const bool big = r.x0 < r.x1 && r.y0 < r.y1 &&
+                     (int64_t)(r.x1 - r.x0) * (r.y1 - r.y0) >= CLEAR_PARALLEL_MIN;
+    if ((j.color || j.depth || j.stencil) && big)
+        hgl_pool_run(hgl_pool_get(&ctx->pool, &ctx->pool_threads), clear_job, &j);
+    else
+        clear_rows(&j, r);
     if (mask & GL_ACCUM_BUFFER_BIT) /* nothing without one, as for any buffer */
         hgl_clear_accum(ctx, r);
 }

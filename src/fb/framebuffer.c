@@ -81,14 +81,23 @@ void hgl_fb_clear_color(struct hgl_framebuffer *fb, struct hgl_rect r, const uin
         keep[c] = (mask >> c) & 1u ? 0x00 : 0xff;
         set[c] = (mask >> c) & 1u ? rgba[c] : 0x00;
     }
-    for (int y = r.y0; y < r.y1; y++) {
-        uint8_t *p = fb->color + ((size_t)y * (size_t)fb->width + (size_t)r.x0) * 4;
-        int n = r.x1 - r.x0;
+    /* whole rows are one run of pixels */
+    const bool whole = r.x0 == 0 && r.x1 == fb->width;
+    const int rows = whole ? 1 : r.y1 - r.y0;
+    const size_t n = whole ? (size_t)(r.y1 - r.y0) * (size_t)fb->width : (size_t)(r.x1 - r.x0);
+    for (int k = 0; k < rows; k++) {
+        uint8_t *p = fb->color + ((size_t)(r.y0 + k) * (size_t)fb->width + (size_t)r.x0) * 4;
         if ((mask & 15u) == 15u) {
-            for (int i = 0; i < n; i++)
-                memcpy(p + 4 * i, rgba, 4);
+            uint32_t v;
+            memcpy(&v, rgba, 4);
+            if (v == 0u) {
+                memset(p, 0, 4 * n);
+                continue;
+            }
+            for (size_t i = 0; i < n; i++)
+                memcpy(p + 4 * i, &v, 4);
         } else {
-            for (int i = 0; i < 4 * n; i++)
+            for (size_t i = 0; i < 4 * n; i++)
                 p[i] = (uint8_t)((p[i] & keep[i & 3]) | set[i & 3]);
         }
     }
@@ -98,10 +107,13 @@ void hgl_fb_clear_depth(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t 
 {
     if (!fb->depth || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
-    for (int y = r.y0; y < r.y1; y++) {
-        uint32_t *p = fb->depth + (size_t)y * (size_t)fb->width + (size_t)r.x0;
-        for (int x = r.x0; x < r.x1; x++)
-            *p++ = value;
+    const bool whole = r.x0 == 0 && r.x1 == fb->width; /* one run of pixels */
+    const int rows = whole ? 1 : r.y1 - r.y0;
+    const size_t n = whole ? (size_t)(r.y1 - r.y0) * (size_t)fb->width : (size_t)(r.x1 - r.x0);
+    for (int k = 0; k < rows; k++) {
+        uint32_t *p = fb->depth + (size_t)(r.y0 + k) * (size_t)fb->width + (size_t)r.x0;
+        for (size_t i = 0; i < n; i++)
+            p[i] = value;
     }
 }
 
