@@ -157,6 +157,7 @@ void hgl_context_fini(struct hgl_context *ctx)
     ctx->pool = NULL;
     free(ctx->verts);
     free(ctx->elem_slot);
+    free(ctx->elem_remap);
     free(ctx->rverts);
     free(ctx->batch_idx);
     free(ctx->batch_ok);

@@ -251,6 +251,9 @@ struct hgl_context {
     /* glDrawElements' vertex cache: the slot in verts of each index's first use */
     uint32_t *elem_slot;
     size_t cap_elem_slot;
+    uint32_t *elem_remap;           /* glDrawElements: each element's vertex, then the
+                                     * element of each vertex (2 * cap_elem_remap) */
+    size_t cap_elem_remap;
 
     /* Vertex arrays */
     struct hgl_array vertex_array, color_array, texcoord_array, normal_array, edge_flag_array;

@@ -16,6 +16,17 @@ void hgl_derive_raster_state(struct hgl_context *ctx, struct hgl_raster_state *s
 void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                        size_t n);
 
+/* Can the vertices of a draw of prim be given once each, with the order
+ * they are used in (hgl_draw_indexed)?  Filled polygons (of any polygon
+ * type) in GL_RENDER mode: what the post-transform vertex cache covers. */
+bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim);
+
+/* hgl_draw_vertices of the n vertices v[remap[0]], ..., v[remap[n - 1]]:
+ * each of the nv vertices of v is transformed once, however often it is
+ * used.  Only where hgl_draw_can_index. */
+void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
+                      size_t nv, const uint32_t *remap, size_t n);
+
 /* Append a vertex with the current color to the glBegin/glEnd buffer. */
 void hgl_emit_vertex(struct hgl_context *ctx, double x, double y, double z, double w);
 

@@ -529,6 +529,56 @@ static void leave_current(struct hgl_context *ctx, size_t count, const void *ind
     }
 }
 
+/* The post-transform vertex cache of glDrawElements: each index's vertex
+ * gathered (and lit) once into ctx->verts, in the order of first use, and
+ * drawn through remap, so that it is also transformed once. */
+struct unique_job {
+    struct hgl_context *ctx;
+    const uint32_t *elem; /* the element of each vertex */
+    size_t n;
+};
+
+static void gather_unique_job(void *arg, int index, int count)
+{
+    const struct unique_job *u = arg;
+    size_t lo, hi;
+    hgl_pool_range(u->n, index, count, &lo, &hi);
+    for (size_t k = lo; k < hi; k++) {
+        gather_element(u->ctx, u->elem[k], &u->ctx->verts[k]);
+        hgl_finish_vertex(u->ctx, &u->ctx->verts[k]);
+    }
+}
+
+/* The cache's draw: false when its arrays cannot be had (then the caller
+ * gathers each use, as without a cache). */
+static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
+                        const void *indices, GLenum itype, uint32_t *slot, struct hgl_pool *pool)
+{
+    if (count > ctx->cap_elem_remap) {
+        uint32_t *p = count > SIZE_MAX / (2 * sizeof *p) ? NULL
+                                                          : realloc(ctx->elem_remap, 2 * count * sizeof *p);
+        if (!p)
+            return false;
+        ctx->elem_remap = p;
+        ctx->cap_elem_remap = count;
+    }
+    uint32_t *remap = ctx->elem_remap, *elem = ctx->elem_remap + count;
+    size_t nv = 0;
+    for (size_t k = 0; k < count; k++) {
+        const size_t i = draw_element(indices, itype, 0, k);
+        if (slot[i] == UINT32_MAX) {
+            slot[i] = (uint32_t)nv;
+            elem[nv++] = (uint32_t)i;
+        }
+        remap[k] = slot[i];
+    }
+    struct unique_job job = {ctx, elem, nv};
+    hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? pool : NULL, gather_unique_job, &job);
+    leave_current(ctx, count, indices, itype, 0, true);
+    hgl_draw_indexed(ctx, prim, ctx->verts, nv, remap, count);
+    return true;
+}
+
 /* Gather elements idx(0..count-1) into the vertex buffer and draw. */
 static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
                           const void *indices, GLenum itype, size_t first)
@@ -541,14 +591,16 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
     if (count >= GATHER_PARALLEL_MIN && !ctx->lighting_enabled)
         pool = hgl_pool_get(&ctx->pool, &ctx->pool_threads);
     /* glDrawElements names most vertices several times (a mesh's about six):
-     * each index's vertex, lighting included, is made once and copied for
-     * its repeats.  A vertex depends only on its own elements (color
-     * material takes each vertex's own color), so the copies are what the
+     * each index's vertex, lighting included, is made once.  Filled polygons
+     * then draw it through the post-transform cache (draw_unique), so that
+     * it is transformed once too; other primitives and modes get copies of it
+     * for its repeats.  A vertex depends only on its own elements (color
+     * material takes each vertex's own color), so either is what the
      * computation would give; only the index array (which sets the current
      * index as it goes) keeps the plain path. */
     uint32_t *slot = NULL;
+    size_t max = 0; /* the largest index (with the cache) */
     if (indices && count >= 64 && count < UINT32_MAX && !ctx->index_array.enabled) {
-        size_t max = 0;
         for (size_t k = 0; k < count; k++) {
             size_t i = draw_element(indices, itype, 0, k);
             max = i > max ? i : max;
@@ -586,7 +638,8 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
             hgl_draw_vertices(ctx, prim, ctx->verts, m);
         }
         leave_current(ctx, count, indices, itype, first, false);
-    } else {
+    } else if (!(slot && max < UINT32_MAX && hgl_draw_can_index(ctx, prim) &&
+                 draw_unique(ctx, prim, count, indices, itype, slot, pool))) {
         if (slot && pool) { /* the first uses, for the threads to read */
             for (size_t k = 0; k < count; k++) {
                 size_t i = draw_element(indices, itype, 0, k);

@@ -258,6 +258,7 @@ struct draw_job {
     const struct hgl_vertex *v;   /* transform: n input vertices */
     size_t n;
     size_t ntris;                 /* the batch */
+    const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
 };
 
@@ -487,6 +488,12 @@ static void draw_unfilled(struct draw_job *j, enum hgl_prim prim, size_t n)
 static void emit_triangle(void *user, size_t i0, size_t i1, size_t i2, size_t pv)
 {
     struct draw_job *j = user;
+    if (j->remap) {
+        i0 = j->remap[i0];
+        i1 = j->remap[i1];
+        i2 = j->remap[i2];
+        pv = j->remap[pv];
+    }
     if (j->st->polygon_smooth) { /* one by one, in order, on this thread */
         const struct hgl_rvertex *rv = j->ctx->rverts;
         hgl_draw_smooth_triangle(j->st, &j->ctx->fb, &rv[i0], &rv[i1], &rv[i2], &rv[pv]);
@@ -501,23 +508,29 @@ static void emit_triangle(void *user, size_t i0, size_t i1, size_t i2, size_t pv
         flush_batch(j);
 }
 
-void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
-                       size_t n)
+bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim)
 {
-    if (ctx->render_mode != GL_RENDER) { /* selection or feedback: nothing is drawn */
-        hgl_select_feedback_vertices(ctx, prim, v, n);
-        return;
-    }
+    return ctx->render_mode == GL_RENDER && hgl_prim_is_polygon(prim) &&
+           ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
+}
+
+/* Transform the nv vertices v, then assemble and rasterize n of them (the
+ * k-th is v[remap[k]], or v[k] with no remap; a remap only where
+ * hgl_draw_can_index, so only the filled polygons' path reads it). */
+static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
+                             const struct hgl_vertex *v, size_t nv, const uint32_t *remap,
+                             size_t n)
+{
     if (n < (prim == HGL_PRIM_POINTS ? 1u : hgl_prim_is_polygon(prim) ? 3u : 2u) || !ctx->fb.color)
         return;
-    if (n > ctx->cap_rverts) {
-        struct hgl_rvertex *p = realloc(ctx->rverts, n * sizeof *p);
+    if (nv > ctx->cap_rverts) {
+        struct hgl_rvertex *p = realloc(ctx->rverts, nv * sizeof *p);
         if (!p) {
             hgl_error(ctx, GL_OUT_OF_MEMORY);
             return;
         }
         ctx->rverts = p;
-        ctx->cap_rverts = n;
+        ctx->cap_rverts = nv;
     }
     if (!ctx->batch_idx) {
         ctx->batch_idx = malloc(BATCH * sizeof *ctx->batch_idx);
@@ -530,8 +543,8 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
     hgl_derive_raster_state(ctx, &st);
     struct hgl_vertex_state vs;
     derive_vertex_state(ctx, st.sampler != NULL, &vs);
-    struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .n = n};
-    if (n >= 4 * PARALLEL_MIN_TRIS)
+    struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .n = nv, .remap = remap};
+    if (nv >= 4 * PARALLEL_MIN_TRIS)
         hgl_pool_run(pool(ctx), transform_job, &job);
     else
         transform_job(&job, 0, 1);
@@ -557,4 +570,20 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
         hgl_assemble(prim, n, emit_triangle, &job);
         flush_batch(&job);
     }
+}
+
+void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
+                       size_t n)
+{
+    if (ctx->render_mode != GL_RENDER) { /* selection or feedback: nothing is drawn */
+        hgl_select_feedback_vertices(ctx, prim, v, n);
+        return;
+    }
+    draw_transformed(ctx, prim, v, n, NULL, n);
+}
+
+void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
+                      size_t nv, const uint32_t *remap, size_t n)
+{
+    draw_transformed(ctx, prim, v, nv, remap, n);
 }
