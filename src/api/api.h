@@ -27,6 +27,15 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim);
 void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                       size_t nv, const uint32_t *remap, size_t n);
 
+/* hgl_draw_indexed of vertices made on demand: vertex k (0 <= k < nv) is
+ * what fn(arg, k, out) gives, called once for each k, from any of the
+ * context's threads at once (so fn must only read the context), just
+ * before the vertex is transformed: no buffer of the vertices in between.
+ * remap NULL: the n vertices are used in order (nv == n). */
+typedef void (*hgl_vertex_fn)(void *arg, size_t k, struct hgl_vertex *out);
+void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn, void *arg,
+                      size_t nv, const uint32_t *remap, size_t n);
+
 /* Append a vertex with the current color to the glBegin/glEnd buffer. */
 void hgl_emit_vertex(struct hgl_context *ctx, double x, double y, double z, double w);
 

@@ -484,12 +484,14 @@ static void gather_job(void *arg, int index, int count)
 }
 
 /* Independent primitives of a long draw go through in pieces of this many
- * elements (a multiple of 1, 2, 3 and 4), gathered, transformed and drawn
- * one after the other: each piece's vertices are still in the cache when
- * they are transformed and set up, where a whole draw's would have gone out
- * to memory and back between the steps.  The pieces draw the same
- * primitives in the same order. */
-#define PIECE 12288
+ * elements (a multiple of 1, 2, 3 and 4; one batch of triangles), made,
+ * transformed and drawn one after the other: each piece's vertices are
+ * still in the cache when they are transformed and set up, where a whole
+ * draw's would have gone out to memory and back between the steps.  The
+ * pieces draw the same primitives in the same order.  Without lighting,
+ * filled polygons are not even gathered into a buffer: each vertex is made
+ * from the arrays as it is transformed (hgl_draw_sourced). */
+#define PIECE 24576
 
 static bool independent(enum hgl_prim prim)
 {
@@ -527,6 +529,31 @@ static void leave_current(struct hgl_context *ctx, size_t count, const void *ind
             array_color(ctx, draw_element(indices, itype, 0, count - 1), c);
         hgl_track_color_material(ctx, c);
     }
+}
+
+/* Elements made on demand for hgl_draw_sourced (without lighting, which
+ * changes the context as it goes): element first + k of a glDrawArrays or
+ * index k of a glDrawElements, or (elem) the element of vertex k. */
+struct element_source {
+    const struct hgl_context *ctx;
+    const void *indices;
+    GLenum itype;
+    size_t first;
+    const uint32_t *elem;
+};
+
+static void element_vertex(void *arg, size_t k, struct hgl_vertex *out)
+{
+    const struct element_source *e = arg;
+    const size_t i = e->elem ? e->elem[k] : draw_element(e->indices, e->itype, e->first, k);
+    gather_element(e->ctx, i, out);
+    memcpy(out->back_color, out->color, sizeof out->back_color); /* hgl_finish_vertex, unlit */
+}
+
+/* Can a draw of prim make its vertices on demand? */
+static bool can_source(const struct hgl_context *ctx, enum hgl_prim prim)
+{
+    return !ctx->lighting_enabled && hgl_draw_can_index(ctx, prim);
 }
 
 /* The post-transform vertex cache of glDrawElements: each index's vertex
@@ -571,6 +598,12 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
             elem[nv++] = (uint32_t)i;
         }
         remap[k] = slot[i];
+    }
+    if (can_source(ctx, prim)) {
+        struct element_source src = {ctx, NULL, 0, 0, elem};
+        leave_current(ctx, count, indices, itype, 0, true);
+        hgl_draw_sourced(ctx, prim, element_vertex, &src, nv, remap, count);
+        return true;
     }
     struct unique_job job = {ctx, elem, nv};
     hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? pool : NULL, gather_unique_job, &job);
@@ -618,6 +651,18 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
                 memset(slot, 0xFF, (max + 1) * sizeof *slot);
             }
         }
+    }
+    /* without lighting, filled polygons are made as they are transformed */
+    if (!slot && can_source(ctx, prim)) {
+        const size_t step = independent(prim) ? PIECE : count;
+        for (size_t k = 0; k < count; k += step) {
+            const size_t m = count - k < step ? count - k : step;
+            struct element_source src = {ctx, indices_from(indices, itype, k), itype,
+                                         indices ? 0 : first + k, NULL};
+            hgl_draw_sourced(ctx, prim, element_vertex, &src, m, NULL, m);
+        }
+        leave_current(ctx, count, indices, itype, first, false);
+        return;
     }
     const size_t piece = !slot && independent(prim) && count > PIECE ? PIECE : count;
     if (piece > ctx->cap_verts) {

@@ -256,6 +256,8 @@ struct draw_job {
     const struct hgl_raster_state *st;
     const struct hgl_vertex_state *vs;
     const struct hgl_vertex *v;   /* transform: n input vertices */
+    hgl_vertex_fn src;            /* or, with no v, vertex k made by src(src_arg, k) */
+    void *src_arg;
     size_t n;
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
@@ -272,8 +274,11 @@ static void transform_job(void *arg, int index, int count)
     const struct draw_job *j = arg;
     size_t lo, hi;
     hgl_pool_range(j->n, index, count, &lo, &hi);
+    struct hgl_vertex made;
     for (size_t i = lo; i < hi; i++) {
-        const struct hgl_vertex *v = &j->v[i];
+        if (j->src)
+            j->src(j->src_arg, i, &made);
+        const struct hgl_vertex *v = j->src ? &made : &j->v[i];
         struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
         hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
     }
@@ -514,12 +519,13 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim)
            ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
 }
 
-/* Transform the nv vertices v, then assemble and rasterize n of them (the
- * k-th is v[remap[k]], or v[k] with no remap; a remap only where
- * hgl_draw_can_index, so only the filled polygons' path reads it). */
+/* Transform the nv vertices v (or made by src), then assemble and
+ * rasterize n of them (the k-th is v[remap[k]], or v[k] with no remap; a
+ * remap or a src only where hgl_draw_can_index, so only the filled
+ * polygons' path reads them). */
 static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
-                             const struct hgl_vertex *v, size_t nv, const uint32_t *remap,
-                             size_t n)
+                             const struct hgl_vertex *v, hgl_vertex_fn src, void *src_arg,
+                             size_t nv, const uint32_t *remap, size_t n)
 {
     if (n < (prim == HGL_PRIM_POINTS ? 1u : hgl_prim_is_polygon(prim) ? 3u : 2u) || !ctx->fb.color)
         return;
@@ -543,7 +549,8 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     hgl_derive_raster_state(ctx, &st);
     struct hgl_vertex_state vs;
     derive_vertex_state(ctx, st.sampler != NULL, &vs);
-    struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .n = nv, .remap = remap};
+    struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .src = src,
+                           .src_arg = src_arg, .n = nv, .remap = remap};
     if (nv >= 4 * PARALLEL_MIN_TRIS)
         hgl_pool_run(pool(ctx), transform_job, &job);
     else
@@ -579,11 +586,17 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
         hgl_select_feedback_vertices(ctx, prim, v, n);
         return;
     }
-    draw_transformed(ctx, prim, v, n, NULL, n);
+    draw_transformed(ctx, prim, v, NULL, NULL, n, NULL, n);
 }
 
 void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                       size_t nv, const uint32_t *remap, size_t n)
 {
-    draw_transformed(ctx, prim, v, nv, remap, n);
+    draw_transformed(ctx, prim, v, NULL, NULL, nv, remap, n);
+}
+
+void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn, void *arg,
+                      size_t nv, const uint32_t *remap, size_t n)
+{
+    draw_transformed(ctx, prim, NULL, fn, arg, nv, remap, n);
 }

@@ -7,7 +7,7 @@
  * glDrawArrays and glDrawElements so).  The current attributes after the
  * draw are checked against what was set before it; the current index, which
  * the index array sets element by element, is the last element's.  Draws
- * longer than 12288 elements of independent primitives go through in
+ * longer than 24576 elements of independent primitives go through in
  * pieces (src/api/arrays.c): the arrays scenes here are longer.
  */
 #include "api_util.h"
@@ -73,11 +73,12 @@ enum scene {
     LIT_ELEMENTS,   /* lighting with color material (gathered on one thread) */
     INDEX_ELEMENTS, /* the index array with glDrawElements (GLushort): no vertex sharing */
     LIT_ARRAYS,     /* lighting with color material, glDrawArrays */
+    STRIP,          /* one long GL_TRIANGLE_STRIP (not cut into pieces) */
     NSCENES
 };
 
 static const char *const scene_names[NSCENES] = {"arrays", "elements", "outlines", "index",
-                                                 "lit_elements", "index_elements", "lit_arrays"};
+                                                 "lit_elements", "index_elements", "lit_arrays", "strip"};
 
 struct result {
     unsigned char color[S * S * 4];
@@ -167,15 +168,16 @@ static void draw(enum scene sc, bool immediate, struct result *r)
 
     const bool elements = sc == ELEMENTS || sc == LIT_ELEMENTS || sc == INDEX_ELEMENTS;
     const GLsizei count = elements ? (GLsizei)(sizeof grid_idx / sizeof grid_idx[0]) : NV;
+    const GLenum mode = sc == STRIP ? GL_TRIANGLE_STRIP : GL_TRIANGLES;
     if (!immediate) {
         if (sc == INDEX_ELEMENTS)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, grid_idx16);
         else if (elements)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, grid_idx);
         else
-            glDrawArrays(GL_TRIANGLES, 0, count);
+            glDrawArrays(mode, 0, count);
     } else {
-        glBegin(GL_TRIANGLES);
+        glBegin(mode);
         for (GLsizei k = 0; k < count; k++)
             glArrayElement(elements ? (GLint)grid_idx[k] : k);
         glEnd();
@@ -271,6 +273,32 @@ static void test_lit_arrays(void **state)
     run_scene(LIT_ARRAYS);
 }
 
+/* The strip's positions: two layers of NV / 2 vertices, the second nearer,
+ * each a serpentine of triangles in rows 2 pixels high over the window,
+ * side by side, each pair of them over a column of pixel centres: a
+ * triangle lost or drawn twice shows. */
+static void set_strip_positions(void)
+{
+    const int per_layer = NV / 2, pairs_per_row = 118;
+    for (int k = 0; k < NV; k++) {
+        const int layer = k / per_layer, j = k % per_layer, p = j / 2;
+        const int row = p / pairs_per_row, column = p % pairs_per_row;
+        pos[k][0] = (GLfloat)(column * (double)S / (pairs_per_row - 1));
+        pos[k][1] = (GLfloat)(row * 2 + (j % 2 ? 2 : 0) + 0.3 * layer);
+        pos[k][2] = layer ? -0.6f : -0.2f;
+    }
+}
+
+static void test_strip(void **state)
+{
+    (void)state;
+    static GLfloat saved[NV][3];
+    memcpy(saved, pos, sizeof pos);
+    set_strip_positions();
+    run_scene(STRIP);
+    memcpy(pos, saved, sizeof pos);
+}
+
 static void test_draw_arrays(void **state)
 {
     (void)state;
@@ -356,6 +384,7 @@ int main(void)
         cmocka_unit_test(test_lit_elements),
         cmocka_unit_test(test_index_elements),
         cmocka_unit_test(test_lit_arrays),
+        cmocka_unit_test(test_strip),
         cmocka_unit_test(test_feedback),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
