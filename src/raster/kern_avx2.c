@@ -353,7 +353,10 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
     const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h), one = _mm256_set1_ps(1.0f);
     for (int i = 0; i < n; i += 8) {
         uint8_t cv[8] = {0};
-        memcpy(cv, cov + i, (size_t)(n - i < 8 ? n - i : 8));
+        if (n - i >= 8)
+            memcpy(cv, cov + i, 8); /* (a copy of constant size, inline) */
+        else
+            memcpy(cv, cov + i, (size_t)(n - i));
         uint64_t c8;
         memcpy(&c8, cv, 8);
         if (!c8)

@@ -297,7 +297,10 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
     const __m128 W = _mm_set1_ps(c.w), H = _mm_set1_ps(c.h), one = _mm_set1_ps(1.0f);
     for (int i = 0; i < n; i += 4) {
         uint8_t cv[4] = {0};
-        memcpy(cv, cov + i, (size_t)(n - i < 4 ? n - i : 4));
+        if (n - i >= 4)
+            memcpy(cv, cov + i, 4); /* (a copy of constant size, inline) */
+        else
+            memcpy(cv, cov + i, (size_t)(n - i));
         uint32_t c4;
         memcpy(&c4, cv, 4);
         if (!c4)

@@ -235,6 +235,21 @@ static bool doubtful_inside(const struct hgl_tri_setup *tri, int x, int y, doubl
            edge_inside(tri, 2, E2, x, y);
 }
 
+/* Is every pixel of x0 .. x0 + n - 1 certainly inside the three edges (the
+ * coverage stage's answer 1 at each)?  Each edge's value a px + r, rounded
+ * operation by operation, is a monotonic function of px: between its
+ * values at the chunk's two ends.  So when both ends are beyond the band of
+ * doubt, so is every pixel between: the chunk is accepted whole, with the
+ * answer the pixels would give. */
+static inline bool chunk_inside(const struct hgl_cov_args *c, int x0, int n)
+{
+    const double pa = x0 + 0.5, pb = x0 + n - 1 + 0.5;
+    for (int k = 0; k < 3; k++)
+        if (!(c->a[k] * pa + c->r[k] > c->band[k] && c->a[k] * pb + c->r[k] > c->band[k]))
+            return false;
+    return true;
+}
+
 /* Can no pixel of x0 .. x0 + n - 1 pass the depth test?  Each IEEE
  * operation rounds monotonically, so the computed depth value of
  * hgl_ref_depth_value is a monotonic function of x along the row: between
@@ -273,7 +288,8 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
  * in the spec's order.
  *
  * Each row's span is worked in chunks of HGL_CHUNK pixels, stage by stage
- * (kernels.h): coverage of the whole chunk (the exact test only where the
+ * (kernels.h): coverage of the whole chunk (accepted whole when its ends
+ * are certainly inside, else pixel by pixel, the exact test only where the
  * double values leave it in doubt), then the depth test of the covered
  * pixels (without stencil and alpha tests), then the color, the
  * untextured smooth case all in one kernel.  The stages compute per pixel
@@ -413,11 +429,15 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
              * inline (what every kernel does with such a span anyway) */
             const bool short_span = n < 4;
             unsigned any = 0;
-            if (short_span)
+            if (short_span) {
                 for (int i = 0; i < n; i++)
                     any |= cov[i] = hgl_ref_cov(&ca, x0 + i);
-            else
+            } else if (n >= 16 && chunk_inside(&ca, x0, n)) {
+                memset(cov, 1, (size_t)n); /* accepted whole */
+                any = 1;
+            } else {
                 any = K->coverage(&ca, x0, n, cov);
+            }
             if (!any)
                 continue;
             if ((any & 2) || planes) {
