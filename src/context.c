@@ -162,6 +162,9 @@ void hgl_context_fini(struct hgl_context *ctx)
     free(ctx->batch_idx);
     free(ctx->batch_ok);
     free(ctx->batch_prep);
+    free(ctx->bin_count);
+    free(ctx->bin_place);
+    free(ctx->bin_list);
     free(ctx->poly_idx);
     ctx->poly_idx = NULL;
     ctx->verts = NULL;
@@ -169,6 +172,8 @@ void hgl_context_fini(struct hgl_context *ctx)
     ctx->batch_idx = NULL;
     ctx->batch_ok = NULL;
     ctx->batch_prep = NULL;
+    ctx->bin_count = ctx->bin_place = ctx->bin_list = NULL;
+    ctx->bin_bands = 0;
 }
 
 double *hgl_current_matrix(struct hgl_context *ctx)

@@ -12,6 +12,7 @@
 #define HGL_CONTEXT_H
 
 #include <GL/gl.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -263,8 +264,15 @@ struct hgl_context {
     struct hgl_rvertex *rverts;
     size_t cap_rverts;
     size_t (*batch_idx)[4];         /* a batch's triangles: vertex indices, provoking vertex */
-    bool *batch_ok;                 /* per thread and triangle: meets the thread's bands */
-    struct hgl_prepared *batch_prep; /* the batch's triangles, set up (with threads) */
+    /* the threads' batches (src/api/draw.c): each triangle set up, whether
+     * it draws, and the bands' lists of triangles */
+    bool *batch_ok;
+    struct hgl_prepared *batch_prep;
+    uint32_t *bin_count;            /* per thread and band: its triangles there */
+    uint32_t *bin_place;            /* per thread: its places in the lists, their starts */
+    uint32_t *bin_list;             /* the bands' lists, one after the other */
+    int bin_bands;                  /* the bands these are allocated for */
+    atomic_uint band_next;          /* the next band for a thread to take */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

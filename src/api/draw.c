@@ -6,6 +6,8 @@
  */
 #include "api/api.h"
 
+#include <limits.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -238,15 +240,20 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 }
 
 /* Triangles go through in batches: the assembler's index triples are
- * collected, then the threads rasterize the batch in two steps.  First each
- * sets up a contiguous share of the batch, into ctx->batch_prep, and notes
- * for every thread whether the triangle meets that thread's bands of rows.
- * After a barrier each thread runs through the whole batch in order and
- * rasterizes the triangles noted for it, in its rows.  So every triangle is
- * set up once, by one thread, and the setup is shared out evenly whatever
- * the triangles' sizes.  Every pixel is written by one thread, in primitive
- * order, with the same arithmetic as with one thread: the image is
- * bit-identical whatever the thread count. */
+ * collected, then the threads draw the batch in three steps.
+ *  1. Each sets up a contiguous share of the batch, into ctx->batch_prep,
+ *     and counts, for every band of HGL_BAND_ROWS rows, its triangles whose
+ *     box meets the band.
+ *  2. After a barrier, each puts its triangles into the bands' lists (the
+ *     counts give every thread its place in each list, so that a band's
+ *     list holds the batch's triangles in order).
+ *  3. After a second barrier, the threads take bands one at a time, each
+ *     the next one nobody has taken yet, and draw the band's triangles in
+ *     its rows.  A thread that is slowed down (by the machine, or by a band
+ *     full of work) takes fewer bands; the others take more.
+ * So every triangle is set up once, by one thread, and every pixel is
+ * written by one thread, in primitive order, with the same arithmetic as
+ * with one thread: the image is bit-identical whatever the thread count. */
 #define BATCH 8192
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
@@ -261,6 +268,7 @@ struct draw_job {
     size_t n;
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
+    int nbands;                   /* the framebuffer's bands of HGL_BAND_ROWS rows */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
 };
 
@@ -293,22 +301,13 @@ static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
            hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
 }
 
-/* The first step of thread index of count: set up each triangle t of its
- * share of the batch into ctx->batch_prep[t], and note in
- * ctx->batch_ok[k * BATCH + t] whether it meets the bands of thread k
- * (false also when it draws nothing). */
-static void prepare_share(const struct draw_job *j, int index, int count)
+/* The bands of rows [b0, b1] of a prepared triangle's box (of nb bands). */
+static void box_bands(const struct hgl_prepared *p, int nb, int *b0, int *b1)
 {
-    struct hgl_context *ctx = j->ctx;
-    size_t lo, hi;
-    hgl_pool_range(j->ntris, index, count, &lo, &hi);
-    for (size_t t = lo; t < hi; t++) {
-        struct hgl_prepared *p = &ctx->batch_prep[t];
-        const bool ok = prepare(j, t, p);
-        for (int k = 0; k < count; k++)
-            ctx->batch_ok[(size_t)k * BATCH + t] =
-                ok && hgl_rows_meet_band(p->tri.box.y0, p->tri.box.y1, count, k);
-    }
+    *b0 = p->tri.box.y0 / HGL_BAND_ROWS;
+    *b1 = (p->tri.box.y1 - 1) / HGL_BAND_ROWS;
+    *b0 = *b0 < 0 ? 0 : *b0;
+    *b1 = *b1 > nb - 1 ? nb - 1 : *b1;
 }
 
 static void raster_job(void *arg, int index, int count)
@@ -319,15 +318,59 @@ static void raster_job(void *arg, int index, int count)
         struct hgl_prepared p;
         for (size_t t = 0; t < j->ntris; t++)
             if (prepare(j, t, &p))
-                hgl_raster_prepared(j->st, &ctx->fb, &p, 1, 0);
+                hgl_raster_prepared(j->st, &ctx->fb, &p, INT_MIN, INT_MAX);
         return;
     }
-    prepare_share(j, index, count);
+    const int nb = j->nbands;
+    bool *ok = ctx->batch_ok;
+    /* 1: set up this thread's share, and count its triangles of each band */
+    uint32_t *cnt = ctx->bin_count + (size_t)index * (size_t)nb;
+    memset(cnt, 0, (size_t)nb * sizeof *cnt);
+    size_t lo, hi;
+    hgl_pool_range(j->ntris, index, count, &lo, &hi);
+    for (size_t t = lo; t < hi; t++) {
+        struct hgl_prepared *p = &ctx->batch_prep[t];
+        ok[t] = prepare(j, t, p);
+        if (!ok[t])
+            continue;
+        int b0, b1;
+        box_bands(p, nb, &b0, &b1);
+        for (int b = b0; b <= b1; b++)
+            cnt[b]++;
+    }
     hgl_pool_barrier(ctx->pool);
-    const bool *mine = ctx->batch_ok + (size_t)index * BATCH;
-    for (size_t t = 0; t < j->ntris; t++)
-        if (mine[t])
-            hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[t], count, index);
+    /* 2: where each band's list starts (base), and this thread's place in
+     * it (pos), from everyone's counts; then this share into the lists */
+    uint32_t *pos = ctx->bin_place + (size_t)index * (2 * (size_t)nb + 1), *base = pos + nb;
+    uint32_t total = 0;
+    for (int b = 0; b < nb; b++) {
+        base[b] = total;
+        for (int k = 0; k < count; k++) {
+            if (k == index)
+                pos[b] = total;
+            total += ctx->bin_count[(size_t)k * (size_t)nb + (size_t)b];
+        }
+    }
+    base[nb] = total;
+    for (size_t t = lo; t < hi; t++) {
+        if (!ok[t])
+            continue;
+        int b0, b1;
+        box_bands(&ctx->batch_prep[t], nb, &b0, &b1);
+        for (int b = b0; b <= b1; b++)
+            ctx->bin_list[pos[b]++] = (uint32_t)t;
+    }
+    hgl_pool_barrier(ctx->pool);
+    /* 3: the bands, each to the first thread free to take it */
+    for (;;) {
+        const unsigned b = atomic_fetch_add_explicit(&ctx->band_next, 1u, memory_order_relaxed);
+        if (b >= (unsigned)nb)
+            break;
+        const int y0 = (int)b * HGL_BAND_ROWS;
+        for (uint32_t e = base[b]; e < base[b + 1]; e++)
+            hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[ctx->bin_list[e]], y0,
+                                y0 + HGL_BAND_ROWS);
+    }
 }
 
 /* Is a batch too small to be worth waking the workers for? */
@@ -346,24 +389,51 @@ static bool small_batch(const struct draw_job *j)
     return area < PARALLEL_MIN_AREA;
 }
 
+/* The setups, flags and band lists of the threads' batches (for nb bands),
+ * allocated once (again when the framebuffer grows); false without them. */
+static bool bins_ready(struct hgl_context *ctx, int nb)
+{
+    if (nb <= ctx->bin_bands && ctx->batch_prep)
+        return true;
+    const size_t threads = (size_t)ctx->pool_threads, n = (size_t)nb;
+    free(ctx->batch_ok);
+    free(ctx->batch_prep);
+    free(ctx->bin_count);
+    free(ctx->bin_place);
+    free(ctx->bin_list);
+    ctx->batch_ok = malloc(BATCH * sizeof *ctx->batch_ok);
+    ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
+    ctx->bin_count = malloc(threads * n * sizeof *ctx->bin_count);
+    ctx->bin_place = malloc(threads * (2 * n + 1) * sizeof *ctx->bin_place);
+    ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* every triangle in every band */
+    ctx->bin_bands = nb;
+    if (ctx->batch_ok && ctx->batch_prep && ctx->bin_count && ctx->bin_place && ctx->bin_list)
+        return true;
+    free(ctx->batch_ok);
+    free(ctx->batch_prep);
+    free(ctx->bin_count);
+    free(ctx->bin_place);
+    free(ctx->bin_list);
+    ctx->batch_ok = NULL;
+    ctx->batch_prep = NULL;
+    ctx->bin_count = ctx->bin_place = ctx->bin_list = NULL;
+    ctx->bin_bands = 0;
+    return false;
+}
+
 static void flush_batch(struct draw_job *j)
 {
     struct hgl_context *ctx = j->ctx;
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
-    if (pl && !ctx->batch_ok) { /* allocated once: the bins, BATCH per thread, and setups */
-        ctx->batch_ok = malloc((size_t)ctx->pool_threads * BATCH * sizeof *ctx->batch_ok);
-        ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
-        if (!ctx->batch_prep) {
-            free(ctx->batch_ok);
-            ctx->batch_ok = NULL;
-        }
-    }
-    if (pl && ctx->batch_ok && !small_batch(j))
+    j->nbands = (ctx->fb.height + HGL_BAND_ROWS - 1) / HGL_BAND_ROWS;
+    if (pl && j->nbands > 0 && !small_batch(j) && bins_ready(ctx, j->nbands)) {
+        atomic_store_explicit(&ctx->band_next, 0u, memory_order_relaxed);
         hgl_pool_run(pl, raster_job, j);
-    else
+    } else {
         raster_job(j, 0, 1); /* (also if the bins could not be allocated) */
+    }
     j->ntris = 0;
 }
 

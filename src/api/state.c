@@ -131,10 +131,9 @@ struct hgl_rect hgl_scissor_rect(const struct hgl_context *ctx, struct hgl_rect 
     return r;
 }
 
-/* A clear of the color, depth and stencil buffers: each thread clears the
- * rows of its bands (HGL_BAND_ROWS, as the triangles are shared out), all
- * three buffers in one pass, so that the rows a thread draws next are the
- * ones its own clear brought into its cache. */
+/* A clear of the color, depth and stencil buffers: thread i of n clears
+ * the bands of HGL_BAND_ROWS rows b with b % n == i, all three buffers of a
+ * band at once. */
 #define CLEAR_PARALLEL_MIN 65536 /* pixels: fewer are cleared on the calling thread */
 
 struct clear_job {

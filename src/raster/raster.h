@@ -239,27 +239,11 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
                         const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                         const struct hgl_rvertex *provoking, struct hgl_prepared *p);
 
-/* Does the box of rows [y0, y1) meet a band of rows of thread `index` of
- * `count` (see hgl_raster_prepared)? */
-static inline bool hgl_rows_meet_band(int y0, int y1, int count, int index)
-{
-    if (count < 2)
-        return true;
-    const int first = y0 / HGL_BAND_ROWS, last = (y1 - 1) / HGL_BAND_ROWS;
-    if (last - first + 1 >= count)
-        return true;
-    for (int band = first; band <= last; band++)
-        if (band % count == index)
-            return true;
-    return false;
-}
-
-/* Rasterize a prepared triangle in the rows y with
- * (y / HGL_BAND_ROWS) % band_count == band_index (band_count 1: all rows).
- * Threads given disjoint bands may run this on the same framebuffer at
- * once; each pixel's result is the same whatever the banding. */
+/* Rasterize a prepared triangle in the rows [y0, y1) of its box.  Threads
+ * given disjoint rows may run this on the same framebuffer at once; each
+ * pixel's result is the same however the rows are shared out. */
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, int band_count, int band_index);
+                         const struct hgl_prepared *p, int y0, int y1);
 
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the

@@ -20,6 +20,7 @@
 #include "kernels.h"
 #include "fragment/fragment.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -29,7 +30,7 @@ struct tri_ctx {
     struct hgl_framebuffer *fb;
     const struct hgl_tri_setup *tri;
     const struct hgl_prepared *p;
-    int band_count, band_index;    /* rows y with (y / HGL_BAND_ROWS) % count == index */
+    int y0, y1;                    /* the rows [y0, y1) of the box to draw */
     const struct hgl_kernels *k;   /* the data-parallel stages */
 };
 
@@ -361,9 +362,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
      * depth and color buffers, not yet in cache: ask for all of them at
      * once, so that their misses overlap instead of coming row by row. */
     if (tri->box.y1 - tri->box.y0 <= 16 && tri->box.x1 - tri->box.x0 <= 32)
-        for (int y = tri->box.y0; y < tri->box.y1; y++) {
-            if (t->band_count > 1 && (y / HGL_BAND_ROWS) % t->band_count != t->band_index)
-                continue; /* another thread's row: not this one's cache */
+        for (int y = t->y0; y < t->y1; y++) {
             const size_t a = (size_t)y * (size_t)fb->width + (size_t)tri->box.x0;
             const size_t b = a + (size_t)(tri->box.x1 - tri->box.x0 - 1);
             if (depth) {
@@ -373,11 +372,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             __builtin_prefetch(fb->color + 4 * a, 1);
             __builtin_prefetch(fb->color + 4 * b, 1);
         }
-    for (int y = tri->box.y0; y < tri->box.y1; y++) {
-        if (t->band_count > 1 && (y / HGL_BAND_ROWS) % t->band_count != t->band_index) {
-            y = (y / HGL_BAND_ROWS + 1) * HGL_BAND_ROWS - 1; /* to the next band */
-            continue;
-        }
+    for (int y = t->y0; y < t->y1; y++) {
         const double py = y + 0.5;
         const double r0 = tri->e[0][1] * py + tri->e[0][2];
         const double r1 = tri->e[1][1] * py + tri->e[1][2];
@@ -616,9 +611,17 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
 }
 
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, int band_count, int band_index)
+                         const struct hgl_prepared *p, int y0, int y1)
 {
-    struct tri_ctx t = {st, fb, &p->tri, p, band_count, band_index, hgl_kernels()};
+    struct tri_ctx t = {st,
+                        fb,
+                        &p->tri,
+                        p,
+                        y0 > p->tri.box.y0 ? y0 : p->tri.box.y0,
+                        y1 < p->tri.box.y1 ? y1 : p->tri.box.y1,
+                        hgl_kernels()};
+    if (t.y0 >= t.y1)
+        return;
     const bool depth = st->depth_test && fb->depth;
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
@@ -631,5 +634,5 @@ void hgl_draw_triangle(const struct hgl_raster_state *st, struct hgl_framebuffer
 {
     struct hgl_prepared p;
     if (fb->color && hgl_prepare_triangle(st, v0, v1, v2, provoking, &p))
-        hgl_raster_prepared(st, fb, &p, 1, 0);
+        hgl_raster_prepared(st, fb, &p, INT_MIN, INT_MAX);
 }

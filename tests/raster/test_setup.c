@@ -610,23 +610,6 @@ static void test_blinn_box_superset(void **state)
         fail_msg("%d Blinn box failures", bad);
 }
 
-/* A box meets a thread's bands (hgl_rows_meet_band, which the threads'
- * shares of a batch are decided by) exactly when one of its rows is in
- * them: brute force. */
-static void test_rows_meet_band(void **state)
-{
-    (void)state;
-    struct rt_rng rng = {0x5e70010};
-    for (int iter = 0; iter < 20000; iter++) {
-        int y0 = (int)rt_int(&rng, 0, 300), y1 = y0 + (int)rt_int(&rng, 1, 100);
-        int count = (int)rt_int(&rng, 1, 6), index = (int)rt_int(&rng, 0, count - 1);
-        bool want = false;
-        for (int y = y0; y < y1; y++)
-            want |= (y / HGL_BAND_ROWS) % count == index;
-        assert_int_equal(hgl_rows_meet_band(y0, y1, count, index), want);
-    }
-}
-
 /* Boxes must not be larger than the triangle needs when it is all w > 0
  * and inside the clip: within the pixel bounding box widened by 1, holding
  * every pixel centre of the vertices' bounding box; and a triangle is
@@ -873,7 +856,6 @@ int main(void)
         cmocka_unit_test(test_shared_edge_negation),
         cmocka_unit_test(test_blinn_box_superset),
         cmocka_unit_test(test_blinn_box_tight),
-        cmocka_unit_test(test_rows_meet_band),
         cmocka_unit_test(test_blinn_trivial_reject),
         cmocka_unit_test(test_blinn_all_behind),
         cmocka_unit_test(test_blinn_point_at_infinity),
