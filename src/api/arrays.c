@@ -557,29 +557,14 @@ static bool can_source(const struct hgl_context *ctx, enum hgl_prim prim)
 }
 
 /* The post-transform vertex cache of glDrawElements: each index's vertex
- * gathered (and lit) once into ctx->verts, in the order of first use, and
- * drawn through remap, so that it is also transformed once. */
-struct unique_job {
-    struct hgl_context *ctx;
-    const uint32_t *elem; /* the element of each vertex */
-    size_t n;
-};
-
-static void gather_unique_job(void *arg, int index, int count)
-{
-    const struct unique_job *u = arg;
-    size_t lo, hi;
-    hgl_pool_range(u->n, index, count, &lo, &hi);
-    for (size_t k = lo; k < hi; k++) {
-        gather_element(u->ctx, u->elem[k], &u->ctx->verts[k]);
-        hgl_finish_vertex(u->ctx, &u->ctx->verts[k]);
-    }
-}
-
+ * made once, in the order of first use, and drawn through remap, so that it
+ * is also transformed once.  Without lighting the vertices are made as they
+ * are transformed (hgl_draw_sourced); with it, here, one after the other
+ * (lighting tracks the color material through the context). */
 /* The cache's draw: false when its arrays cannot be had (then the caller
  * gathers each use, as without a cache). */
 static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
-                        const void *indices, GLenum itype, uint32_t *slot, struct hgl_pool *pool)
+                        const void *indices, GLenum itype, uint32_t *slot)
 {
     if (count > ctx->cap_elem_remap) {
         uint32_t *p = count > SIZE_MAX / (2 * sizeof *p) ? NULL
@@ -605,8 +590,10 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
         hgl_draw_sourced(ctx, prim, element_vertex, &src, nv, remap, count);
         return true;
     }
-    struct unique_job job = {ctx, elem, nv};
-    hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? pool : NULL, gather_unique_job, &job);
+    for (size_t k = 0; k < nv; k++) {
+        gather_element(ctx, elem[k], &ctx->verts[k]);
+        hgl_finish_vertex(ctx, &ctx->verts[k]);
+    }
     leave_current(ctx, count, indices, itype, 0, true);
     hgl_draw_indexed(ctx, prim, ctx->verts, nv, remap, count);
     return true;
@@ -684,7 +671,7 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         }
         leave_current(ctx, count, indices, itype, first, false);
     } else if (!(slot && max < UINT32_MAX && hgl_draw_can_index(ctx, prim) &&
-                 draw_unique(ctx, prim, count, indices, itype, slot, pool))) {
+                 draw_unique(ctx, prim, count, indices, itype, slot))) {
         if (slot && pool) { /* the first uses, for the threads to read */
             for (size_t k = 0; k < count; k++) {
                 size_t i = draw_element(indices, itype, 0, k);
