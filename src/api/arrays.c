@@ -18,15 +18,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-static size_t type_size(GLenum type)
+/* The size of an array element's component of type type (0 for a type no
+ * array takes): GL_BYTE .. GL_DOUBLE are 0x1400 .. 0x140A, a table look-up
+ * on the way of every element read. */
+static inline size_t type_size(GLenum type)
 {
-    switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
-    case GL_DOUBLE: return 8;
-    default: return 0;
-    }
+    static const unsigned char sizes[] = {
+        1, 1, 2, 2, 4, 4, 4, /* BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT, INT, UNSIGNED_INT, FLOAT */
+        0, 0, 0,             /* GL_2_BYTES, GL_3_BYTES, GL_4_BYTES */
+        8};                  /* DOUBLE */
+    const unsigned k = (unsigned)type - (unsigned)GL_BYTE;
+    return k < sizeof sizes ? sizes[k] : 0;
 }
 
 static inline const void *element(const struct hgl_array *a, size_t i)

@@ -352,11 +352,8 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
                  T1 = _mm256_set1_ps(c.T1), Q0 = _mm256_set1_ps(c.Q0), Q1 = _mm256_set1_ps(c.Q1);
     const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h), one = _mm256_set1_ps(1.0f);
     for (int i = 0; i < n; i += 8) {
-        uint8_t cv[8] = {0};
-        if (n - i >= 8)
-            memcpy(cv, cov + i, 8); /* (a copy of constant size, inline) */
-        else
-            memcpy(cv, cov + i, (size_t)(n - i));
+        uint8_t cv[8];
+        hgl_cov_lanes8(cv, cov + i, n - i);
         uint64_t c8;
         memcpy(&c8, cv, 8);
         if (!c8)

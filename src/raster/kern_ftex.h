@@ -53,6 +53,27 @@ struct hgl_ftex_chunk {
     float lam;                /* affine: the clamped level of detail of every pixel */
 };
 
+/* cv[0 .. 7] = cov[0 .. m-1] (m > 0; at most 8 taken), then zeros: a
+ * constant-size copy for a whole vector, byte by byte for a short one (the
+ * tail of a row, where a copy of variable size would be a call). */
+static inline void hgl_cov_lanes8(uint8_t cv[8], const uint8_t *cov, int m)
+{
+    if (m >= 8) {
+        memcpy(cv, cov, 8);
+        return;
+    }
+    memset(cv, 0, 8);
+    switch (m) {
+    case 7: cv[6] = cov[6]; /* fallthrough */
+    case 6: cv[5] = cov[5]; /* fallthrough */
+    case 5: cv[4] = cov[4]; /* fallthrough */
+    case 4: cv[3] = cov[3]; /* fallthrough */
+    case 3: cv[2] = cov[2]; /* fallthrough */
+    case 2: cv[1] = cov[1]; /* fallthrough */
+    default: cv[0] = cov[0];
+    }
+}
+
 /* 1 / v when that is a usable scale, else 1. */
 static inline double hgl_ftex_scale(double v)
 {

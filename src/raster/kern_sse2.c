@@ -296,11 +296,8 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
                  T1 = _mm_set1_ps(c.T1), Q0 = _mm_set1_ps(c.Q0), Q1 = _mm_set1_ps(c.Q1);
     const __m128 W = _mm_set1_ps(c.w), H = _mm_set1_ps(c.h), one = _mm_set1_ps(1.0f);
     for (int i = 0; i < n; i += 4) {
-        uint8_t cv[4] = {0};
-        if (n - i >= 4)
-            memcpy(cv, cov + i, 4); /* (a copy of constant size, inline) */
-        else
-            memcpy(cv, cov + i, (size_t)(n - i));
+        uint8_t cv[8];
+        hgl_cov_lanes8(cv, cov + i, n - i < 4 ? n - i : 4);
         uint32_t c4;
         memcpy(&c4, cv, 4);
         if (!c4)
