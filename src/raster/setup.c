@@ -90,8 +90,37 @@ static bool blinn_start(const double v[3][3], struct hgl_rect clip, double iw[3]
         return false;
     if (!(v[0][2] > 0.0 || v[1][2] > 0.0 || v[2][2] > 0.0))
         return false;
+    if (v[0][2] == v[1][2] && v[1][2] == v[2][2] && v[0][2] > 0.0) {
+        iw[0] = iw[1] = iw[2] = 1.0 / v[0][2]; /* one division for a constant w */
+        return true;
+    }
     for (int i = 0; i < 3; i++)
         iw[i] = v[i][2] > 0.0 ? 1.0 / v[i][2] : 0.0;
+    return true;
+}
+
+/* Blinn's box of a triangle in front of the eye well inside the clip
+ * rectangle, when it is one: every w > 0 and every vertex at least a pixel
+ * inside each boundary.  Then no vertex can push the box to a boundary nor
+ * be outside one (blinn_axis's margins are 1e-12 relative, far below a
+ * pixel), and blinn_axis would return the vertices' extent, found here
+ * directly: [*xlo, *xhi] x [*ylo, *yhi]. */
+static bool blinn_inside(const double v[3][3], const double iw[3], struct hgl_rect clip,
+                         double *xlo, double *xhi, double *ylo, double *yhi)
+{
+    if (!(v[0][2] > 0.0 && v[1][2] > 0.0 && v[2][2] > 0.0))
+        return false;
+    const double x0 = v[0][0] * iw[0], x1 = v[1][0] * iw[1], x2 = v[2][0] * iw[2];
+    const double y0 = v[0][1] * iw[0], y1 = v[1][1] * iw[1], y2 = v[2][1] * iw[2];
+    const double mnx = fmin(fmin(x0, x1), x2), mxx = fmax(fmax(x0, x1), x2);
+    const double mny = fmin(fmin(y0, y1), y2), mxy = fmax(fmax(y0, y1), y2);
+    if (!(mnx >= clip.x0 + 1.0 && mxx <= clip.x1 - 1.0 && mny >= clip.y0 + 1.0 &&
+          mxy <= clip.y1 - 1.0))
+        return false; /* (NaN too) */
+    *xlo = mnx;
+    *xhi = mxx;
+    *ylo = mny;
+    *yhi = mxy;
     return true;
 }
 
@@ -100,8 +129,9 @@ bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *
     double xlo, xhi, ylo, yhi, iw[3];
     if (!blinn_start(v, clip, iw))
         return false;
-    if (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
-        !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi))
+    if (!blinn_inside(v, iw, clip, &xlo, &xhi, &ylo, &yhi) &&
+        (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
+         !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi)))
         return false;
     pixel_span(xlo, xhi, clip.x0, clip.x1, &box->x0, &box->x1);
     pixel_span(ylo, yhi, clip.y0, clip.y1, &box->y0, &box->y1);
