@@ -99,6 +99,18 @@ static bool blinn_start(const double v[3][3], struct hgl_rect clip, double iw[3]
     return true;
 }
 
+static inline double min3(double a, double b, double c)
+{
+    const double m = a < b ? a : b;
+    return m < c ? m : c;
+}
+
+static inline double max3(double a, double b, double c)
+{
+    const double m = a > b ? a : b;
+    return m > c ? m : c;
+}
+
 /* Blinn's box of a triangle in front of the eye well inside the clip
  * rectangle, when it is one: every w > 0 and every vertex at least a pixel
  * inside each boundary.  Then no vertex can push the box to a boundary nor
@@ -112,8 +124,9 @@ static bool blinn_inside(const double v[3][3], const double iw[3], struct hgl_re
         return false;
     const double x0 = v[0][0] * iw[0], x1 = v[1][0] * iw[1], x2 = v[2][0] * iw[2];
     const double y0 = v[0][1] * iw[0], y1 = v[1][1] * iw[1], y2 = v[2][1] * iw[2];
-    const double mnx = fmin(fmin(x0, x1), x2), mxx = fmax(fmax(x0, x1), x2);
-    const double mny = fmin(fmin(y0, y1), y2), mxy = fmax(fmax(y0, y1), y2);
+    /* (all finite: fold3 refused the rest, and w > 0) */
+    const double mnx = min3(x0, x1, x2), mxx = max3(x0, x1, x2);
+    const double mny = min3(y0, y1, y2), mxy = max3(y0, y1, y2);
     if (!(mnx >= clip.x0 + 1.0 && mxx <= clip.x1 - 1.0 && mny >= clip.y0 + 1.0 &&
           mxy <= clip.y1 - 1.0))
         return false; /* (NaN too) */
@@ -138,9 +151,11 @@ bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *
     return box->x0 < box->x1 && box->y0 < box->y1;
 }
 
+/* Are the four finite?  x - x is +0 for a finite x and NaN for an infinity
+ * or a NaN, so the sum is 0 exactly when all four are finite. */
 static bool finite4(const float c[4])
 {
-    return isfinite(c[0]) && isfinite(c[1]) && isfinite(c[2]) && isfinite(c[3]);
+    return (c[0] - c[0]) + (c[1] - c[1]) + (c[2] - c[2]) + (c[3] - c[3]) == 0.0f;
 }
 
 /* The three vertices folded (hgl_fold_vertex); false when one is not
