@@ -213,6 +213,9 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
     memcpy(vs->texture_matrix, tm->m[tm->depth - 1], sizeof vs->texture_matrix);
     vs->texturing = texturing;
     vs->eye_position = ctx->fog;
+    static const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    vs->texture_identity = memcmp(vs->texture_matrix, identity, sizeof identity) == 0;
+    vs->texgen = false;
     bool sphere = false;
     for (int c = 0; c < 4; c++) {
         const struct hgl_texgen *g = &ctx->texgen[c];
@@ -223,6 +226,7 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
         memcpy(vs->gen[c].plane, g->mode == GL_OBJECT_LINEAR ? g->object_plane : g->eye_plane,
                sizeof vs->gen[c].plane);
         sphere |= g->enabled && g->mode == GL_SPHERE_MAP;
+        vs->texgen |= g->enabled;
     }
     if (sphere) {
         /* The inverse of the modelview's upper-left 3x3, for normals. */

@@ -30,6 +30,24 @@ static void sphere_map(const double eye[4], const double n[3], double *s, double
     *t = m > 0.0 ? r[1] / m + 0.5 : 0.5;
 }
 
+/* The identity texture matrix applied to finite coordinates tc as
+ * hgl_mat_transform computes it, without its 16 products: row k is
+ * ((1 tc[k] + 0 tc[j1]) + 0 tc[j2]) + 0 tc[j3], which is tc[k] itself
+ * unless tc[k] is a zero, and then -0 exactly when all four terms are -0
+ * (tc[k] = -0 and every other coordinate negative or -0: 0 y has y's
+ * sign).  The result is a float already, as hgl_to_float would leave it.
+ * False for a coordinate that is not finite (0 inf is NaN: the full
+ * product then). */
+static bool identity_texcoords(const float tc[4], float out[4])
+{
+    if (!((tc[0] - tc[0]) + (tc[1] - tc[1]) + (tc[2] - tc[2]) + (tc[3] - tc[3]) == 0.0f))
+        return false;
+    const bool all_neg = signbit(tc[0]) && signbit(tc[1]) && signbit(tc[2]) && signbit(tc[3]);
+    for (int k = 0; k < 4; k++)
+        out[k] = tc[k] != 0.0f ? tc[k] : all_neg ? -0.0f : 0.0f;
+    return true;
+}
+
 void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_vertex_in *in,
                           struct hgl_rvertex *out)
 {
@@ -49,11 +67,13 @@ void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_ve
     }
     if (!vs->texturing)
         return;
+    if (!vs->texgen && vs->texture_identity && identity_texcoords(in->texcoord, out->attr + 4))
+        return;
 
     double tc[4] = {in->texcoord[0], in->texcoord[1], in->texcoord[2], in->texcoord[3]};
     bool eye_done = false, sphere_done = false;
     double eye[4], sphere[2] = {0, 0};
-    for (int c = 0; c < 4; c++) {
+    for (int c = 0; c < 4 && vs->texgen; c++) {
         if (!vs->gen[c].enabled)
             continue;
         const double *p = vs->gen[c].plane;

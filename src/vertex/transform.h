@@ -21,6 +21,8 @@ struct hgl_vertex_state {
     double normal_matrix[9];    /* inverse of the modelview's upper 3x3, row-major */
     double texture_matrix[16];
     bool texturing;             /* compute texture coordinates at all */
+    bool texgen;                /* some coordinate is generated (gen[c].enabled) */
+    bool texture_identity;      /* texture_matrix is exactly the identity */
     bool eye_position;          /* store the eye-space position (for fog) */
     struct {
         bool enabled;

@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "math/matrix.h"
+#include "vertex/transform.h"
 #include "rt_common.h"
 
 #include <stdbool.h>
@@ -667,6 +668,53 @@ static void test_invert_singular(void **state)
         fail_msg("%d singular or non-finite matrices reported invertible (or out written)", bad);
 }
 
+/* hgl_transform_vertex's shortcut for an identity texture matrix without
+ * texgen must give, bit for bit, what the full product gives (the same
+ * state with texture_identity false): zeros of either sign among negative
+ * and positive coordinates, infinities and NaN included. */
+static void test_texture_identity_shortcut(void **state)
+{
+    (void)state;
+    struct hgl_vertex_state vs;
+    memset(&vs, 0, sizeof vs);
+    hgl_mat_identity(vs.mvp);
+    hgl_mat_identity(vs.modelview);
+    hgl_mat_identity(vs.texture_matrix);
+    vs.texturing = true;
+    static const float special[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, -3.25f, 1e-40f, -1e-40f,
+                                    3.4e38f, -3.4e38f, INFINITY, -INFINITY, NAN};
+    const int ns = (int)(sizeof special / sizeof special[0]);
+    unsigned seed = 0x7e5707u;
+    int tried = 0;
+    for (int it = 0; it < 60000; it++) {
+        float tc[4];
+        for (int k = 0; k < 4; k++) {
+            seed = seed * 1664525u + 1013904223u;
+            tc[k] = special[(seed >> 8) % (unsigned)ns];
+        }
+        const double obj[4] = {0.25, -0.5, 0.75, 1.0};
+        const float color[4] = {0.1f, 0.2f, 0.3f, 0.4f}, normal[3] = {0, 0, 1};
+        struct hgl_vertex_in in = {obj, color, tc, normal, color};
+        struct hgl_rvertex fast, full;
+        memset(&fast, 0, sizeof fast);
+        memset(&full, 0, sizeof full);
+        vs.texture_identity = true;
+        hgl_transform_vertex(&vs, &in, &fast);
+        vs.texture_identity = false;
+        hgl_transform_vertex(&vs, &in, &full);
+        for (int k = 0; k < 4; k++) {
+            uint32_t a, b;
+            memcpy(&a, &fast.attr[4 + k], 4);
+            memcpy(&b, &full.attr[4 + k], 4);
+            if (a != b)
+                fail_msg("tc (%g %g %g %g): component %d is %08x, the product gives %08x", tc[0],
+                         tc[1], tc[2], tc[3], k, a, b);
+        }
+        tried++;
+    }
+    assert_int_equal(tried, 60000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -679,6 +727,7 @@ int main(void)
         cmocka_unit_test(test_rotate_zero_axis),
         cmocka_unit_test(test_ortho_frustum),
         cmocka_unit_test(test_transform),
+        cmocka_unit_test(test_texture_identity_shortcut),
         cmocka_unit_test(test_invert_known),
         cmocka_unit_test(test_invert_random),
         cmocka_unit_test(test_invert_singular),
