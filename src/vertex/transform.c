@@ -4,13 +4,15 @@
 #include "transform.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "math/convert.h"
 #include "math/matrix.h"
 
 static float clamp01(float c)
 {
-    return c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f; /* NaN -> 0 */
+    c = c > 0.0f ? c : 0.0f; /* NaN -> 0 (the forms of maxss and minss) */
+    return c < 1.0f ? c : 1.0f;
 }
 
 /* The sphere map coordinates of spec 2.10.4 from eye position and normal:
@@ -42,9 +44,14 @@ static bool identity_texcoords(const float tc[4], float out[4])
 {
     if (!((tc[0] - tc[0]) + (tc[1] - tc[1]) + (tc[2] - tc[2]) + (tc[3] - tc[3]) == 0.0f))
         return false;
-    const bool all_neg = signbit(tc[0]) && signbit(tc[1]) && signbit(tc[2]) && signbit(tc[3]);
+    /* all four signs set: each coordinate as it is (a zero is -0); else
+     * x + 0, which is x, or +0 for a zero of either sign */
+    if (signbit(tc[0]) && signbit(tc[1]) && signbit(tc[2]) && signbit(tc[3])) {
+        memcpy(out, tc, 4 * sizeof *out);
+        return true;
+    }
     for (int k = 0; k < 4; k++)
-        out[k] = tc[k] != 0.0f ? tc[k] : all_neg ? -0.0f : 0.0f;
+        out[k] = tc[k] + 0.0f;
     return true;
 }
 
