@@ -245,17 +245,22 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
      * edge functions: sum_i u_i E_i / |det| interpolates u linearly in clip
      * space.  All vertices strictly inside means the whole triangle is. */
     tri->test_depth_planes = false;
+    for (int i = 0; i < 3; i++) {
+        const double z = vs[i]->clip[2], w = vs[i]->clip[3];
+        if (!(w > 0.0 && z >= -w && z <= w))
+            tri->test_depth_planes = true;
+    }
     for (int k = 0; k < 3; k++)
         tri->near[k] = tri->far[k] = tri->zplane[k] = 0.0;
     for (int i = 0; i < 3; i++) {
-        double z = vs[i]->clip[2], w = vs[i]->clip[3];
-        if (!(w > 0.0 && z >= -w && z <= w))
-            tri->test_depth_planes = true;
-        for (int k = 0; k < 3; k++) {
-            tri->near[k] += (w + z) * tri->e[i][k];
-            tri->far[k] += (w - z) * tri->e[i][k];
+        const double z = vs[i]->clip[2], w = vs[i]->clip[3];
+        for (int k = 0; k < 3; k++)
             tri->zplane[k] += z * tri->e[i][k];
-        }
+        if (tri->test_depth_planes) /* (else never read: 0) */
+            for (int k = 0; k < 3; k++) {
+                tri->near[k] += (w + z) * tri->e[i][k];
+                tri->far[k] += (w - z) * tri->e[i][k];
+            }
     }
     double inv = 1.0 / fabs(det);
     for (int k = 0; k < 3; k++)

@@ -377,8 +377,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         const double r0 = tri->e[0][1] * py + tri->e[0][2];
         const double r1 = tri->e[1][1] * py + tri->e[1][2];
         const double r2 = tri->e[2][1] * py + tri->e[2][2];
-        const double rn = tri->near[1] * py + tri->near[2];
-        const double rf = tri->far[1] * py + tri->far[2];
+        const double rn = tri->test_depth_planes ? tri->near[1] * py + tri->near[2] : 0.0;
+        const double rf = tri->test_depth_planes ? tri->far[1] * py + tri->far[2] : 0.0;
         const double rz = tri->zplane[1] * py + tri->zplane[2];
         const double rs = tex ? t->p->S[1] * py + t->p->S[2] : 0.0;
         const double rt = tex ? t->p->T[1] * py + t->p->T[2] : 0.0;
