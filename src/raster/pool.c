@@ -1,15 +1,59 @@
 /*
- * The context's worker threads (see pool.h).  A generation counter under
- * one mutex hands out work; the caller waits on a second condition for the
- * workers to finish, and a barrier inside a run is a third condition with
- * its own generation.  Nothing is allocated per run.
+ * The context's worker threads (see pool.h).  A generation counter hands
+ * out work; the caller waits for a count of workers still running to reach
+ * 0, and a barrier inside a run has a generation of its own.  Every wait
+ * first spins a while on its atomic (a draw wakes the threads many times a
+ * frame, each time for a short job, and sleeping on a condition and being
+ * woken costs some 10-20 microseconds here), then sleeps on a condition.
+ * Whoever changes a counter another thread may sleep on does so under the
+ * mutex and broadcasts, so no wake-up is lost.  Nothing is allocated per
+ * run.
  */
 #include "pool.h"
 
 #include <pthread.h>
+#include <sched.h>
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdlib.h>
 #include <unistd.h>
+
+/* Spin iterations before a wait sleeps (each a pause, about a tenth of a
+ * microsecond): long enough to cover the gap between a draw's runs. */
+#define SPIN 4000
+
+static inline void cpu_pause(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
+
+/* Spin until *v == 0 or SPIN runs out; its last value. */
+static unsigned spin_until_zero(const atomic_uint *v)
+{
+    unsigned cur = atomic_load(v);
+    for (int i = 0; i < SPIN && cur != 0u; i++) {
+        cpu_pause();
+        if ((i & 255) == 255)
+            sched_yield();
+        cur = atomic_load(v);
+    }
+    return cur;
+}
+
+/* Spin until *v != old or SPIN runs out; its last value. */
+static unsigned spin_while_equal(const atomic_uint *v, unsigned old)
+{
+    unsigned cur = atomic_load(v);
+    for (int i = 0; i < SPIN && cur == old; i++) {
+        cpu_pause();
+        if ((i & 255) == 255)
+            sched_yield(); /* (more threads than processors: let the others on) */
+        cur = atomic_load(v);
+    }
+    return cur;
+}
 
 #define MAX_THREADS 64
 
@@ -18,11 +62,11 @@ struct hgl_pool {
     pthread_t tid[MAX_THREADS];
     pthread_mutex_t lock;
     pthread_cond_t work, done, barrier;
-    unsigned generation;
-    int pending;                /* workers still running the current job */
-    unsigned barrier_generation;
-    int barrier_waiting;        /* threads at the barrier of this generation */
-    bool quit;
+    atomic_uint generation;     /* of the current run */
+    atomic_uint pending;        /* workers still running it */
+    atomic_uint barrier_generation;
+    atomic_uint barrier_waiting; /* threads at the barrier of this generation */
+    atomic_bool quit;
     void (*fn)(void *arg, int index, int count);
     void *arg;
 };
@@ -51,22 +95,24 @@ static void *worker(void *p)
     int index = ((struct worker_start *)p)->index;
     free(p);
     unsigned seen = 0;
-    pthread_mutex_lock(&pool->lock);
     for (;;) {
-        while (!pool->quit && pool->generation == seen)
-            pthread_cond_wait(&pool->work, &pool->lock);
-        if (pool->quit)
+        if (spin_while_equal(&pool->generation, seen) == seen) {
+            pthread_mutex_lock(&pool->lock);
+            while (!atomic_load(&pool->quit) && atomic_load(&pool->generation) == seen)
+                pthread_cond_wait(&pool->work, &pool->lock);
+            pthread_mutex_unlock(&pool->lock);
+        }
+        if (atomic_load(&pool->quit))
             break;
-        seen = pool->generation;
-        void (*fn)(void *, int, int) = pool->fn;
-        void *arg = pool->arg;
-        pthread_mutex_unlock(&pool->lock);
-        fn(arg, index, pool->threads);
-        pthread_mutex_lock(&pool->lock);
-        if (--pool->pending == 0)
+        seen = atomic_load(&pool->generation);
+        /* (fn and arg were written before the generation moved on) */
+        pool->fn(pool->arg, index, pool->threads);
+        if (atomic_fetch_sub(&pool->pending, 1u) == 1u) {
+            pthread_mutex_lock(&pool->lock);
             pthread_cond_signal(&pool->done);
+            pthread_mutex_unlock(&pool->lock);
+        }
     }
-    pthread_mutex_unlock(&pool->lock);
     return NULL;
 }
 
@@ -106,7 +152,7 @@ void hgl_pool_destroy(struct hgl_pool *pool)
     if (!pool)
         return;
     pthread_mutex_lock(&pool->lock);
-    pool->quit = true;
+    atomic_store(&pool->quit, true);
     pthread_cond_broadcast(&pool->work);
     pthread_mutex_unlock(&pool->lock);
     for (int i = 1; i < pool->threads; i++)
@@ -141,30 +187,36 @@ void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int co
     pthread_mutex_lock(&pool->lock);
     pool->fn = fn;
     pool->arg = arg;
-    pool->pending = pool->threads - 1;
-    pool->generation++;
+    atomic_store(&pool->pending, (unsigned)pool->threads - 1u);
+    atomic_fetch_add(&pool->generation, 1u);
     pthread_cond_broadcast(&pool->work);
     pthread_mutex_unlock(&pool->lock);
     fn(arg, 0, pool->threads);
-    pthread_mutex_lock(&pool->lock);
-    while (pool->pending > 0)
-        pthread_cond_wait(&pool->done, &pool->lock);
-    pthread_mutex_unlock(&pool->lock);
+    if (spin_until_zero(&pool->pending) != 0u) {
+        pthread_mutex_lock(&pool->lock);
+        while (atomic_load(&pool->pending) != 0u)
+            pthread_cond_wait(&pool->done, &pool->lock);
+        pthread_mutex_unlock(&pool->lock);
+    }
 }
 
 void hgl_pool_barrier(struct hgl_pool *pool)
 {
     if (!pool)
         return;
-    pthread_mutex_lock(&pool->lock);
-    unsigned generation = pool->barrier_generation;
-    if (++pool->barrier_waiting == pool->threads) {
-        pool->barrier_waiting = 0;
-        pool->barrier_generation++;
+    const unsigned generation = atomic_load(&pool->barrier_generation);
+    if (atomic_fetch_add(&pool->barrier_waiting, 1u) + 1u == (unsigned)pool->threads) {
+        atomic_store(&pool->barrier_waiting, 0u); /* before anyone can pass */
+        pthread_mutex_lock(&pool->lock);
+        atomic_fetch_add(&pool->barrier_generation, 1u);
         pthread_cond_broadcast(&pool->barrier);
-    } else {
-        while (pool->barrier_generation == generation)
-            pthread_cond_wait(&pool->barrier, &pool->lock);
+        pthread_mutex_unlock(&pool->lock);
+        return;
     }
+    if (spin_while_equal(&pool->barrier_generation, generation) != generation)
+        return;
+    pthread_mutex_lock(&pool->lock);
+    while (atomic_load(&pool->barrier_generation) == generation)
+        pthread_cond_wait(&pool->barrier, &pool->lock);
     pthread_mutex_unlock(&pool->lock);
 }
