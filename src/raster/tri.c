@@ -573,12 +573,16 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
     /* Two-sided lighting: back faces take the back colors (spec 2.13.1). */
     const int co = st->two_sided && !p->tri.front ? 8 : 0;
     bool smooth = !st->flat;
+    const struct hgl_rvertex *vs[3] = {v0, v1, v2};
+    /* what the pixel loop reads of the varyings: the colors (smooth) and
+     * the eye positions (fog, flat or smooth) */
+    if (st->fog)
+        for (int i = 0; i < 3; i++)
+            memcpy(p->attr[i] + HGL_VARYING_EYE, vs[i]->attr + HGL_VARYING_EYE,
+                   3 * sizeof p->attr[i][0]);
     if (smooth) {
-        const struct hgl_rvertex *vs[3] = {v0, v1, v2};
-        for (int i = 0; i < 3; i++) {
-            memcpy(p->attr[i], vs[i]->attr, sizeof p->attr[i]);
+        for (int i = 0; i < 3; i++)
             memcpy(p->attr[i], vs[i]->attr + co, 4 * sizeof p->attr[i][0]);
-        }
         /* Three equal colors interpolate to themselves: take the flat path. */
         if (memcmp(v0->attr + co, v1->attr + co, 4 * sizeof v0->attr[0]) == 0 &&
             memcmp(v0->attr + co, v2->attr + co, 4 * sizeof v0->attr[0]) == 0) {
@@ -593,7 +597,6 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
             p->flat_rgba[c] = hgl_unorm8(provoking->attr[co + c]);
         }
     if (st->sampler) {
-        const struct hgl_rvertex *vs[3] = {v0, v1, v2};
         /* (then the sum of the edge functions is det / w throughout, and
          * Q is q times it) */
         p->tex_affine = v0->clip[3] == v1->clip[3] && v1->clip[3] == v2->clip[3] &&

@@ -179,6 +179,31 @@ static void draw_flat(const struct flat *q)
     glEnd();
 }
 
+/* Under GL_FLAT the fog still follows each fragment's own eye position: a
+ * flat quad fogged right after a smooth one far away (whose setup left its
+ * eye positions behind) must match the formula pixel by pixel. */
+static void test_flat_shading(void **state)
+{
+    (void)state;
+    int failures = 0;
+    for (size_t i = 0; i < sizeof fog_cases / sizeof fog_cases[0]; i++) {
+        set_fog(&fog_cases[i]);
+        glShadeModel(GL_SMOOTH);
+        const struct flat far_quad = {-35.0, false, false};
+        draw_flat(&far_quad);
+        clear_all(0, 0, 0, 0);
+        glShadeModel(GL_FLAT);
+        draw_tilted_ortho();
+        glShadeModel(GL_SMOOTH);
+        glDisable(GL_FOG);
+        char what[48];
+        snprintf(what, sizeof what, "flat fog case %zu", i);
+        failures += check_fog(&fog_cases[i], ortho_tilt_dist, NULL, CR, W * H, what) != 0;
+    }
+    win_ortho(W, H);
+    assert_int_equal(failures, 0);
+}
+
 static void test_radial_distance(void **state)
 {
     (void)state;
@@ -415,6 +440,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_modes_ortho, setup, teardown),
         cmocka_unit_test_setup_teardown(test_radial_distance, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_flat_shading, setup, teardown),
         cmocka_unit_test_setup_teardown(test_perspective_tilt, setup, teardown),
         cmocka_unit_test_setup_teardown(test_lines_points_fogged, setup, teardown),
         cmocka_unit_test_setup_teardown(test_drawpixels_fogged, setup, teardown),
