@@ -31,10 +31,15 @@ static inline size_t type_size(GLenum type)
     return k < sizeof sizes ? sizes[k] : 0;
 }
 
+/* The distance between elements of array a. */
+static inline size_t stride_of(const struct hgl_array *a)
+{
+    return a->stride ? (size_t)a->stride : (size_t)a->size * type_size(a->type);
+}
+
 static inline const void *element(const struct hgl_array *a, size_t i)
 {
-    size_t stride = a->stride ? (size_t)a->stride : (size_t)a->size * type_size(a->type);
-    return (const char *)a->ptr + i * stride;
+    return (const char *)a->ptr + i * stride_of(a);
 }
 
 /* Component k of element p as a double, without conversion (positions). */
@@ -81,10 +86,10 @@ static inline void fetch_floats(const void *p, int n, float *out)
     }
 }
 
-static inline void array_color(const struct hgl_context *ctx, size_t i, float out[4])
+/* The color, texture coordinate, normal and position of the element at p
+ * of array a. */
+static inline void color_at(const struct hgl_array *a, const void *p, float out[4])
 {
-    const struct hgl_array *a = &ctx->color_array;
-    const void *p = element(a, i);
     out[3] = 1.0f;
     if (a->type == GL_FLOAT) {
         fetch_floats(p, a->size, out);
@@ -94,10 +99,8 @@ static inline void array_color(const struct hgl_context *ctx, size_t i, float ou
         out[k] = fetch_color(a->type, p, k);
 }
 
-static inline void array_texcoord(const struct hgl_context *ctx, size_t i, float out[4])
+static inline void texcoord_at(const struct hgl_array *a, const void *p, float out[4])
 {
-    const struct hgl_array *a = &ctx->texcoord_array;
-    const void *p = element(a, i);
     out[1] = out[2] = 0.0f;
     out[3] = 1.0f;
     if (a->type == GL_FLOAT) {
@@ -108,10 +111,8 @@ static inline void array_texcoord(const struct hgl_context *ctx, size_t i, float
         out[k] = hgl_to_float(fetch_raw(a->type, p, k));
 }
 
-static inline void array_normal(const struct hgl_context *ctx, size_t i, float out[3])
+static inline void normal_at(const struct hgl_array *a, const void *p, float out[3])
 {
-    const struct hgl_array *a = &ctx->normal_array;
-    const void *p = element(a, i);
     if (a->type == GL_FLOAT) {
         fetch_floats(p, 3, out);
         return;
@@ -126,11 +127,11 @@ static inline void array_values(const struct hgl_context *ctx, size_t i, float c
                          float normal[3])
 {
     if (ctx->color_array.enabled)
-        array_color(ctx, i, color);
+        color_at(&ctx->color_array, element(&ctx->color_array, i), color);
     if (ctx->texcoord_array.enabled)
-        array_texcoord(ctx, i, tc);
+        texcoord_at(&ctx->texcoord_array, element(&ctx->texcoord_array, i), tc);
     if (ctx->normal_array.enabled)
-        array_normal(ctx, i, normal);
+        normal_at(&ctx->normal_array, element(&ctx->normal_array, i), normal);
 }
 
 /* Element i's edge flag from the edge flag array (which must be enabled). */
@@ -151,10 +152,8 @@ static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], 
         ctx->current_index = hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
 }
 
-static inline void array_position(const struct hgl_context *ctx, size_t i, double out[4])
+static inline void position_at(const struct hgl_array *a, const void *p, double out[4])
 {
-    const struct hgl_array *a = &ctx->vertex_array;
-    const void *p = element(a, i);
     out[2] = 0.0;
     out[3] = 1.0;
     if (a->type == GL_FLOAT) {
@@ -285,16 +284,11 @@ static void save_element(struct hgl_context *ctx, size_t i)
     float c[4], tc[4], n[3];
     double p[4];
     GLboolean e = GL_FALSE;
-    if (ctx->color_array.enabled)
-        array_color(ctx, i, c);
-    if (ctx->texcoord_array.enabled)
-        array_texcoord(ctx, i, tc);
-    if (ctx->normal_array.enabled)
-        array_normal(ctx, i, n);
+    array_values(ctx, i, c, tc, n);
     if (ctx->edge_flag_array.enabled)
         e = *(const GLboolean *)element(&ctx->edge_flag_array, i) ? GL_TRUE : GL_FALSE;
     if (ctx->vertex_array.enabled)
-        array_position(ctx, i, p);
+        position_at(&ctx->vertex_array, element(&ctx->vertex_array, i), p);
     if (ctx->index_array.enabled)
         hgl_dl_save_f(ctx, glIndexf,
                       hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0)));
@@ -338,7 +332,7 @@ GLAPI void GLAPIENTRY glArrayElement(GLint i)
                      ctx->current_normal);
     if (ctx->vertex_array.enabled) {
         double p[4];
-        array_position(ctx, (size_t)i, p);
+        position_at(&ctx->vertex_array, element(&ctx->vertex_array, (size_t)i), p);
         hgl_emit_vertex(ctx, p[0], p[1], p[2], p[3]);
     }
 }
@@ -415,18 +409,38 @@ GLAPI void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     *params = (GLvoid *)a->ptr;
 }
 
+struct strides {
+    size_t pos, color, tex, normal; /* stride_of each array, found once per draw */
+};
+
+static void strides_of(const struct hgl_context *ctx, struct strides *s)
+{
+    s->pos = stride_of(&ctx->vertex_array);
+    s->color = stride_of(&ctx->color_array);
+    s->tex = stride_of(&ctx->texcoord_array);
+    s->normal = stride_of(&ctx->normal_array);
+}
+
 /* Element i of a draw as its vertex: the position, and the elements of the
  * other enabled arrays over the current attributes (spec 2.8, ArrayElement).
  * The context is only read, so threads can gather at once: the edge flag an
  * element gives is its vertex's alone (the current edge flag after a draw is
  * what it was before), and the current index is left to the caller. */
-static inline void gather_element(const struct hgl_context *ctx, size_t i, struct hgl_vertex *v)
+static inline void gather_element(const struct hgl_context *ctx, const struct strides *s, size_t i,
+                                  struct hgl_vertex *v)
 {
-    array_position(ctx, i, v->obj);
+    position_at(&ctx->vertex_array, (const char *)ctx->vertex_array.ptr + i * s->pos, v->obj);
     memcpy(v->color, ctx->current_color, sizeof v->color);
     memcpy(v->texcoord, ctx->current_texcoord, sizeof v->texcoord);
     memcpy(v->normal, ctx->current_normal, sizeof v->normal);
-    array_values(ctx, i, v->color, v->texcoord, v->normal);
+    if (ctx->color_array.enabled)
+        color_at(&ctx->color_array, (const char *)ctx->color_array.ptr + i * s->color, v->color);
+    if (ctx->texcoord_array.enabled)
+        texcoord_at(&ctx->texcoord_array, (const char *)ctx->texcoord_array.ptr + i * s->tex,
+                    v->texcoord);
+    if (ctx->normal_array.enabled)
+        normal_at(&ctx->normal_array, (const char *)ctx->normal_array.ptr + i * s->normal,
+                  v->normal);
     v->edge_flag = (ctx->edge_flag_array.enabled ? array_edge_flag(ctx, i)
                                                  : ctx->current_edge_flag) != GL_FALSE;
 }
@@ -456,6 +470,8 @@ static void gather_job(void *arg, int index, int count)
     const void *indices = g->indices; /* (in locals: the loop calls out) */
     const GLenum itype = g->itype;
     const size_t first = g->first;
+    struct strides st;
+    strides_of(ctx, &st);
     size_t lo, hi;
     hgl_pool_range(g->count, index, count, &lo, &hi);
     for (size_t k = lo; k < hi; k++) {
@@ -470,7 +486,7 @@ static void gather_job(void *arg, int index, int count)
                 continue;
             }
         }
-        gather_element(ctx, i, v);
+        gather_element(ctx, &st, i, v);
         /* lighting (which tracks the color material through the context) is
          * done alone; without it this only copies the color */
         hgl_finish_vertex(ctx, v);
@@ -528,7 +544,8 @@ static void leave_current(struct hgl_context *ctx, size_t count, const void *ind
         float c[4]; /* (the vertices hold their lit colors by now) */
         memcpy(c, ctx->current_color, sizeof c);
         if (ctx->color_array.enabled)
-            array_color(ctx, draw_element(indices, itype, 0, count - 1), c);
+            color_at(&ctx->color_array,
+                     element(&ctx->color_array, draw_element(indices, itype, 0, count - 1)), c);
         hgl_track_color_material(ctx, c);
     }
 }
@@ -542,13 +559,14 @@ struct element_source {
     GLenum itype;
     size_t first;
     const uint32_t *elem;
+    struct strides st;
 };
 
 static void element_vertex(void *arg, size_t k, struct hgl_vertex *out)
 {
     const struct element_source *e = arg;
     const size_t i = e->elem ? e->elem[k] : draw_element(e->indices, e->itype, e->first, k);
-    gather_element(e->ctx, i, out);
+    gather_element(e->ctx, &e->st, i, out);
     memcpy(out->back_color, out->color, sizeof out->back_color); /* hgl_finish_vertex, unlit */
 }
 
@@ -587,13 +605,16 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
         remap[k] = slot[i];
     }
     if (can_source(ctx, prim)) {
-        struct element_source src = {ctx, NULL, 0, 0, elem};
+        struct element_source src = {ctx, NULL, 0, 0, elem, {0, 0, 0, 0}};
+        strides_of(ctx, &src.st);
         leave_current(ctx, count, indices, itype, 0, true);
         hgl_draw_sourced(ctx, prim, element_vertex, &src, nv, remap, count);
         return true;
     }
+    struct strides st;
+    strides_of(ctx, &st);
     for (size_t k = 0; k < nv; k++) {
-        gather_element(ctx, elem[k], &ctx->verts[k]);
+        gather_element(ctx, &st, elem[k], &ctx->verts[k]);
         hgl_finish_vertex(ctx, &ctx->verts[k]);
     }
     leave_current(ctx, count, indices, itype, 0, true);
@@ -647,7 +668,8 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         for (size_t k = 0; k < count; k += step) {
             const size_t m = count - k < step ? count - k : step;
             struct element_source src = {ctx, indices_from(indices, itype, k), itype,
-                                         indices ? 0 : first + k, NULL};
+                                         indices ? 0 : first + k, NULL, {0, 0, 0, 0}};
+            strides_of(ctx, &src.st);
             hgl_draw_sourced(ctx, prim, element_vertex, &src, m, NULL, m);
         }
         leave_current(ctx, count, indices, itype, first, false);
