@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "api/api.h"
 #include "math/matrix.h"
 #include "raster/pool.h"
 
@@ -160,20 +161,12 @@ void hgl_context_fini(struct hgl_context *ctx)
     free(ctx->elem_remap);
     free(ctx->rverts);
     free(ctx->batch_idx);
-    free(ctx->batch_ok);
-    free(ctx->batch_prep);
-    free(ctx->bin_count);
-    free(ctx->bin_place);
-    free(ctx->bin_list);
+    hgl_free_bins(ctx);
     free(ctx->poly_idx);
     ctx->poly_idx = NULL;
     ctx->verts = NULL;
     ctx->rverts = NULL;
     ctx->batch_idx = NULL;
-    ctx->batch_ok = NULL;
-    ctx->batch_prep = NULL;
-    ctx->bin_count = ctx->bin_place = ctx->bin_list = NULL;
-    ctx->bin_bands = 0;
 }
 
 double *hgl_current_matrix(struct hgl_context *ctx)

@@ -16,6 +16,9 @@ void hgl_derive_raster_state(struct hgl_context *ctx, struct hgl_raster_state *s
 void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                        size_t n);
 
+/* Free the threads' batch setups and band lists (allocated at a draw). */
+void hgl_free_bins(struct hgl_context *ctx);
+
 /* Can the vertices of a draw of prim be given once each, with the order
  * they are used in (hgl_draw_indexed)?  Filled polygons (of any polygon
  * type) in GL_RENDER mode: what the post-transform vertex cache covers. */

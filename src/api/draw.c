@@ -393,26 +393,8 @@ static bool small_batch(const struct draw_job *j)
     return area < PARALLEL_MIN_AREA;
 }
 
-/* The setups, flags and band lists of the threads' batches (for nb bands),
- * allocated once (again when the framebuffer grows); false without them. */
-static bool bins_ready(struct hgl_context *ctx, int nb)
+void hgl_free_bins(struct hgl_context *ctx)
 {
-    if (nb <= ctx->bin_bands && ctx->batch_prep)
-        return true;
-    const size_t threads = (size_t)ctx->pool_threads, n = (size_t)nb;
-    free(ctx->batch_ok);
-    free(ctx->batch_prep);
-    free(ctx->bin_count);
-    free(ctx->bin_place);
-    free(ctx->bin_list);
-    ctx->batch_ok = malloc(BATCH * sizeof *ctx->batch_ok);
-    ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
-    ctx->bin_count = malloc(threads * n * sizeof *ctx->bin_count);
-    ctx->bin_place = malloc(threads * (2 * n + 1) * sizeof *ctx->bin_place);
-    ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* every triangle in every band */
-    ctx->bin_bands = nb;
-    if (ctx->batch_ok && ctx->batch_prep && ctx->bin_count && ctx->bin_place && ctx->bin_list)
-        return true;
     free(ctx->batch_ok);
     free(ctx->batch_prep);
     free(ctx->bin_count);
@@ -422,6 +404,25 @@ static bool bins_ready(struct hgl_context *ctx, int nb)
     ctx->batch_prep = NULL;
     ctx->bin_count = ctx->bin_place = ctx->bin_list = NULL;
     ctx->bin_bands = 0;
+}
+
+/* The setups, flags and band lists of the threads' batches (for nb bands),
+ * allocated once (again when the framebuffer grows); false without them. */
+static bool bins_ready(struct hgl_context *ctx, int nb)
+{
+    if (nb <= ctx->bin_bands && ctx->batch_prep)
+        return true;
+    const size_t threads = (size_t)ctx->pool_threads, n = (size_t)nb;
+    hgl_free_bins(ctx);
+    ctx->batch_ok = malloc(BATCH * sizeof *ctx->batch_ok);
+    ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
+    ctx->bin_count = malloc(threads * n * sizeof *ctx->bin_count);
+    ctx->bin_place = malloc(threads * (2 * n + 1) * sizeof *ctx->bin_place);
+    ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* every triangle in every band */
+    ctx->bin_bands = nb;
+    if (ctx->batch_ok && ctx->batch_prep && ctx->bin_count && ctx->bin_place && ctx->bin_list)
+        return true;
+    hgl_free_bins(ctx);
     return false;
 }
 

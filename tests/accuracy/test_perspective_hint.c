@@ -204,19 +204,26 @@ static void test_fastest_psnr(void **state)
  * off by a step here and there, never by more than MAX_TRILINEAR_ERR. */
 #define MAX_TRILINEAR_ERR 2
 #define MIN_TRILINEAR_PSNR 55.0
-static void test_fastest_trilinear(void **state)
+/* GL_NICEST against GL_FASTEST of a trilinear scene (render_scene), held
+ * to MIN_TRILINEAR_PSNR and MAX_TRILINEAR_ERR; what is printed names it. */
+static void check_trilinear(int facing, const char *what)
 {
-    (void)state;
     static unsigned char nicest[W * H * 4], fastest[W * H * 4];
-    render(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, nicest);
-    render(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, fastest);
+    render_scene(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, facing, nicest);
+    render_scene(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, facing, fastest);
     const struct diff d = compare(nicest, fastest);
-    printf("GL_FASTEST, LINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
+    printf("GL_FASTEST, %sLINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
            "%.3f%% of channels off by more than 1, worst %d\n",
-           d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
+           what, d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
     assert_true(d.drawn > W * H);
     assert_true(d.psnr > MIN_TRILINEAR_PSNR);
     assert_true(d.worst <= MAX_TRILINEAR_ERR);
+}
+
+static void test_fastest_trilinear(void **state)
+{
+    (void)state;
+    check_trilinear(0, "");
 }
 
 /* The same for triangles of constant w, where the float stage takes s/q,
@@ -225,16 +232,7 @@ static void test_fastest_trilinear(void **state)
 static void test_fastest_facing(void **state)
 {
     (void)state;
-    static unsigned char nicest[W * H * 4], fastest[W * H * 4];
-    render_scene(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, 1, nicest);
-    render_scene(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, 1, fastest);
-    const struct diff d = compare(nicest, fastest);
-    printf("GL_FASTEST, facing triangles (constant w), LINEAR_MIPMAP_LINEAR, MODULATE: PSNR "
-           "%.1f dB against GL_NICEST, %.3f%% of channels off by more than 1, worst %d\n",
-           d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
-    assert_true(d.drawn > W * H);
-    assert_true(d.psnr > MIN_TRILINEAR_PSNR);
-    assert_true(d.worst <= MAX_TRILINEAR_ERR);
+    check_trilinear(1, "facing triangles (constant w), ");
 }
 
 int main(void)

@@ -119,23 +119,6 @@ static void draw_tilted_ortho(void)
     glEnd();
 }
 
-static void test_modes_ortho(void **state)
-{
-    (void)state;
-    int failures = 0;
-    for (size_t i = 0; i < sizeof fog_cases / sizeof fog_cases[0]; i++) {
-        clear_all(0, 0, 0, 0);
-        set_fog(&fog_cases[i]);
-        draw_tilted_ortho();
-        glDisable(GL_FOG);
-        char what[48];
-        snprintf(what, sizeof what, "ortho fog case %zu", i);
-        failures += check_fog(&fog_cases[i], ortho_tilt_dist, NULL, CR, W * H, what) != 0;
-    }
-    win_ortho(W, H);
-    assert_int_equal(failures, 0);
-}
-
 /* ---- the true distance under GL_NICEST ------------------------------------------ */
 
 struct flat {
@@ -179,29 +162,42 @@ static void draw_flat(const struct flat *q)
     glEnd();
 }
 
-/* Under GL_FLAT the fog still follows each fragment's own eye position: a
- * flat quad fogged right after a smooth one far away (whose setup left its
- * eye positions behind) must match the formula pixel by pixel. */
-static void test_flat_shading(void **state)
+/* Each fog case on the tilted quad under glOrtho, against the formula
+ * pixel by pixel.  flat: drawn under GL_FLAT right after a smooth quad far
+ * away (whose setup left its eye positions behind): the fog must still
+ * follow each fragment's own eye position. */
+static void ortho_cases(bool flat)
 {
-    (void)state;
     int failures = 0;
     for (size_t i = 0; i < sizeof fog_cases / sizeof fog_cases[0]; i++) {
         set_fog(&fog_cases[i]);
-        glShadeModel(GL_SMOOTH);
-        const struct flat far_quad = {-35.0, false, false};
-        draw_flat(&far_quad);
+        if (flat) {
+            const struct flat far_quad = {-35.0, false, false};
+            draw_flat(&far_quad);
+            glShadeModel(GL_FLAT);
+        }
         clear_all(0, 0, 0, 0);
-        glShadeModel(GL_FLAT);
         draw_tilted_ortho();
         glShadeModel(GL_SMOOTH);
         glDisable(GL_FOG);
         char what[48];
-        snprintf(what, sizeof what, "flat fog case %zu", i);
+        snprintf(what, sizeof what, "%s fog case %zu", flat ? "flat" : "ortho", i);
         failures += check_fog(&fog_cases[i], ortho_tilt_dist, NULL, CR, W * H, what) != 0;
     }
     win_ortho(W, H);
     assert_int_equal(failures, 0);
+}
+
+static void test_modes_ortho(void **state)
+{
+    (void)state;
+    ortho_cases(false);
+}
+
+static void test_flat_shading(void **state)
+{
+    (void)state;
+    ortho_cases(true);
 }
 
 static void test_radial_distance(void **state)
