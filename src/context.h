@@ -268,10 +268,12 @@ struct hgl_context {
      * it draws, and the bands' lists of triangles */
     bool *batch_ok;
     struct hgl_prepared *batch_prep;
-    uint32_t *bin_count;            /* per thread and band: its triangles there */
-    uint32_t *bin_place;            /* per thread: its places in the lists, their starts */
+    uint32_t *bin_count;            /* per chunk and band: the chunk's triangles there */
+    uint32_t *bin_place;            /* per thread: the lists' starts, the chunks' places */
     uint32_t *bin_list;             /* the bands' lists, one after the other */
     int bin_bands;                  /* the bands these are allocated for */
+    atomic_uint chunk_next;         /* the next chunk for a thread to set up */
+    atomic_uint chunk_fill;         /* the next chunk to put into the lists */
     atomic_uint band_next;          /* the next band for a thread to take */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;

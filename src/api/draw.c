@@ -245,20 +245,22 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 
 /* Triangles go through in batches: the assembler's index triples are
  * collected, then the threads draw the batch in three steps.
- *  1. Each sets up a contiguous share of the batch, into ctx->batch_prep,
- *     and counts, for every band of HGL_BAND_ROWS rows, its triangles whose
- *     box meets the band.
- *  2. After a barrier, each puts its triangles into the bands' lists (the
- *     counts give every thread its place in each list, so that a band's
- *     list holds the batch's triangles in order).
+ *  1. The threads take chunks of SETUP_CHUNK triangles as they come free,
+ *     set them up into ctx->batch_prep, and count, for every band of
+ *     HGL_BAND_ROWS rows, the chunk's triangles whose box meets the band.
+ *  2. After a barrier, the chunks' triangles go into the bands' lists (the
+ *     counts give every chunk its place in each list, so that a band's list
+ *     holds the batch's triangles in order), again chunk by chunk to
+ *     whoever is free.
  *  3. After a second barrier, the threads take bands one at a time, each
  *     the next one nobody has taken yet, and draw the band's triangles in
  *     its rows.  A thread that is slowed down (by the machine, or by a band
- *     full of work) takes fewer bands; the others take more.
+ *     full of work) takes fewer chunks and bands; the others take more.
  * So every triangle is set up once, by one thread, and every pixel is
  * written by one thread, in primitive order, with the same arithmetic as
  * with one thread: the image is bit-identical whatever the thread count. */
 #define BATCH 2048
+#define SETUP_CHUNK 64            /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
 
@@ -305,6 +307,12 @@ static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
            hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
 }
 
+/* The most chunks a batch has, times nb: the size of a table of counts. */
+static size_t chunks_max_of(int nb)
+{
+    return (BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK * (size_t)nb;
+}
+
 /* The bands of rows [b0, b1] of a prepared triangle's box (of nb bands). */
 static void box_bands(const struct hgl_prepared *p, int nb, int *b0, int *b1)
 {
@@ -326,43 +334,56 @@ static void raster_job(void *arg, int index, int count)
         return;
     }
     const int nb = j->nbands;
+    const size_t n = (size_t)nb, chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
     bool *ok = ctx->batch_ok;
-    /* 1: set up this thread's share, and count its triangles of each band */
-    uint32_t *cnt = ctx->bin_count + (size_t)index * (size_t)nb;
-    memset(cnt, 0, (size_t)nb * sizeof *cnt);
-    size_t lo, hi;
-    hgl_pool_range(j->ntris, index, count, &lo, &hi);
-    for (size_t t = lo; t < hi; t++) {
-        struct hgl_prepared *p = &ctx->batch_prep[t];
-        ok[t] = prepare(j, t, p);
-        if (!ok[t])
-            continue;
-        int b0, b1;
-        box_bands(p, nb, &b0, &b1);
-        for (int b = b0; b <= b1; b++)
-            cnt[b]++;
-    }
-    hgl_pool_barrier(ctx->pool);
-    /* 2: where each band's list starts (base), and this thread's place in
-     * it (pos), from everyone's counts; then this share into the lists */
-    uint32_t *pos = ctx->bin_place + (size_t)index * (2 * (size_t)nb + 1), *base = pos + nb;
-    uint32_t total = 0;
-    for (int b = 0; b < nb; b++) {
-        base[b] = total;
-        for (int k = 0; k < count; k++) {
-            if (k == index)
-                pos[b] = total;
-            total += ctx->bin_count[(size_t)k * (size_t)nb + (size_t)b];
+    /* 1: chunks of the batch, each to the first thread free to take it: set
+     * up, and count the chunk's triangles of each band */
+    for (;;) {
+        const size_t c = atomic_fetch_add_explicit(&ctx->chunk_next, 1u, memory_order_relaxed);
+        if (c >= chunks)
+            break;
+        uint32_t *cnt = ctx->bin_count + c * n;
+        memset(cnt, 0, n * sizeof *cnt);
+        const size_t end = (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
+        for (size_t t = c * SETUP_CHUNK; t < end; t++) {
+            struct hgl_prepared *p = &ctx->batch_prep[t];
+            ok[t] = prepare(j, t, p);
+            if (!ok[t])
+                continue;
+            int b0, b1;
+            box_bands(p, nb, &b0, &b1);
+            for (int b = b0; b <= b1; b++)
+                cnt[b]++;
         }
     }
-    base[nb] = total;
-    for (size_t t = lo; t < hi; t++) {
-        if (!ok[t])
-            continue;
-        int b0, b1;
-        box_bands(&ctx->batch_prep[t], nb, &b0, &b1);
-        for (int b = b0; b <= b1; b++)
-            ctx->bin_list[pos[b]++] = (uint32_t)t;
+    hgl_pool_barrier(ctx->pool);
+    /* 2: from everyone's counts, where each band's list starts (base) and
+     * each chunk's place in it (at, this thread's own copy); then chunks,
+     * again to whoever is free, into the lists */
+    uint32_t *base = ctx->bin_place + (size_t)index * (chunks_max_of(nb) + n + 1);
+    uint32_t *at = base + n + 1, total = 0;
+    for (size_t b = 0; b < n; b++) {
+        base[b] = total;
+        for (size_t c = 0; c < chunks; c++) {
+            at[c * n + b] = total;
+            total += ctx->bin_count[c * n + b];
+        }
+    }
+    base[n] = total;
+    for (;;) {
+        const size_t c = atomic_fetch_add_explicit(&ctx->chunk_fill, 1u, memory_order_relaxed);
+        if (c >= chunks)
+            break;
+        uint32_t *pos = at + c * n;
+        const size_t end = (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
+        for (size_t t = c * SETUP_CHUNK; t < end; t++) {
+            if (!ok[t])
+                continue;
+            int b0, b1;
+            box_bands(&ctx->batch_prep[t], nb, &b0, &b1);
+            for (int b = b0; b <= b1; b++)
+                ctx->bin_list[pos[b]++] = (uint32_t)t;
+        }
     }
     hgl_pool_barrier(ctx->pool);
     /* 3: the bands, each to the first thread free to take it */
@@ -416,8 +437,8 @@ static bool bins_ready(struct hgl_context *ctx, int nb)
     hgl_free_bins(ctx);
     ctx->batch_ok = malloc(BATCH * sizeof *ctx->batch_ok);
     ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
-    ctx->bin_count = malloc(threads * n * sizeof *ctx->bin_count);
-    ctx->bin_place = malloc(threads * (2 * n + 1) * sizeof *ctx->bin_place);
+    ctx->bin_count = malloc(chunks_max_of(nb) * sizeof *ctx->bin_count);
+    ctx->bin_place = malloc(threads * (chunks_max_of(nb) + n + 1) * sizeof *ctx->bin_place);
     ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* every triangle in every band */
     ctx->bin_bands = nb;
     if (ctx->batch_ok && ctx->batch_prep && ctx->bin_count && ctx->bin_place && ctx->bin_list)
@@ -434,6 +455,8 @@ static void flush_batch(struct draw_job *j)
     struct hgl_pool *pl = pool(ctx);
     j->nbands = (ctx->fb.height + HGL_BAND_ROWS - 1) / HGL_BAND_ROWS;
     if (pl && j->nbands > 0 && !small_batch(j) && bins_ready(ctx, j->nbands)) {
+        atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
+        atomic_store_explicit(&ctx->chunk_fill, 0u, memory_order_relaxed);
         atomic_store_explicit(&ctx->band_next, 0u, memory_order_relaxed);
         hgl_pool_run(pl, raster_job, j);
     } else {
