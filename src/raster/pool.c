@@ -29,24 +29,11 @@ static inline void cpu_pause(void)
 #endif
 }
 
-/* Spin until *v == 0 or SPIN runs out; its last value. */
-static unsigned spin_until_zero(const atomic_uint *v)
+/* Spin while (*v == x) is `equal`, until SPIN runs out; its last value. */
+static unsigned spin_while(const atomic_uint *v, unsigned x, bool equal)
 {
     unsigned cur = atomic_load(v);
-    for (int i = 0; i < SPIN && cur != 0u; i++) {
-        cpu_pause();
-        if ((i & 255) == 255)
-            sched_yield();
-        cur = atomic_load(v);
-    }
-    return cur;
-}
-
-/* Spin until *v != old or SPIN runs out; its last value. */
-static unsigned spin_while_equal(const atomic_uint *v, unsigned old)
-{
-    unsigned cur = atomic_load(v);
-    for (int i = 0; i < SPIN && cur == old; i++) {
+    for (int i = 0; i < SPIN && (cur == x) == equal; i++) {
         cpu_pause();
         if ((i & 255) == 255)
             sched_yield(); /* (more threads than processors: let the others on) */
@@ -96,7 +83,7 @@ static void *worker(void *p)
     free(p);
     unsigned seen = 0;
     for (;;) {
-        if (spin_while_equal(&pool->generation, seen) == seen) {
+        if (spin_while(&pool->generation, seen, true) == seen) {
             pthread_mutex_lock(&pool->lock);
             while (!atomic_load(&pool->quit) && atomic_load(&pool->generation) == seen)
                 pthread_cond_wait(&pool->work, &pool->lock);
@@ -192,7 +179,7 @@ void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int co
     pthread_cond_broadcast(&pool->work);
     pthread_mutex_unlock(&pool->lock);
     fn(arg, 0, pool->threads);
-    if (spin_until_zero(&pool->pending) != 0u) {
+    if (spin_while(&pool->pending, 0u, false) != 0u) {
         pthread_mutex_lock(&pool->lock);
         while (atomic_load(&pool->pending) != 0u)
             pthread_cond_wait(&pool->done, &pool->lock);
@@ -213,7 +200,7 @@ void hgl_pool_barrier(struct hgl_pool *pool)
         pthread_mutex_unlock(&pool->lock);
         return;
     }
-    if (spin_while_equal(&pool->barrier_generation, generation) != generation)
+    if (spin_while(&pool->barrier_generation, generation, true) != generation)
         return;
     pthread_mutex_lock(&pool->lock);
     while (atomic_load(&pool->barrier_generation) == generation)
