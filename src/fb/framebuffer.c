@@ -71,6 +71,16 @@ void hgl_fb_free(struct hgl_framebuffer *fb)
     fb->width = fb->height = 0;
 }
 
+/* A clear of rectangle r as runs of pixels: the number of runs (each row
+ * of r, or one when r has whole rows: they follow one another), and in *n
+ * the pixels of each. */
+static int clear_runs(const struct hgl_framebuffer *fb, struct hgl_rect r, size_t *n)
+{
+    const bool whole = r.x0 == 0 && r.x1 == fb->width;
+    *n = whole ? (size_t)(r.y1 - r.y0) * (size_t)fb->width : (size_t)(r.x1 - r.x0);
+    return whole ? 1 : r.y1 - r.y0;
+}
+
 void hgl_fb_clear_color(struct hgl_framebuffer *fb, struct hgl_rect r, const uint8_t rgba[4],
                         unsigned mask)
 {
@@ -81,10 +91,8 @@ void hgl_fb_clear_color(struct hgl_framebuffer *fb, struct hgl_rect r, const uin
         keep[c] = (mask >> c) & 1u ? 0x00 : 0xff;
         set[c] = (mask >> c) & 1u ? rgba[c] : 0x00;
     }
-    /* whole rows are one run of pixels */
-    const bool whole = r.x0 == 0 && r.x1 == fb->width;
-    const int rows = whole ? 1 : r.y1 - r.y0;
-    const size_t n = whole ? (size_t)(r.y1 - r.y0) * (size_t)fb->width : (size_t)(r.x1 - r.x0);
+    size_t n;
+    const int rows = clear_runs(fb, r, &n);
     for (int k = 0; k < rows; k++) {
         uint8_t *p = fb->color + ((size_t)(r.y0 + k) * (size_t)fb->width + (size_t)r.x0) * 4;
         if ((mask & 15u) == 15u) {
@@ -107,9 +115,8 @@ void hgl_fb_clear_depth(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t 
 {
     if (!fb->depth || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
-    const bool whole = r.x0 == 0 && r.x1 == fb->width; /* one run of pixels */
-    const int rows = whole ? 1 : r.y1 - r.y0;
-    const size_t n = whole ? (size_t)(r.y1 - r.y0) * (size_t)fb->width : (size_t)(r.x1 - r.x0);
+    size_t n;
+    const int rows = clear_runs(fb, r, &n);
     for (int k = 0; k < rows; k++) {
         uint32_t *p = fb->depth + (size_t)(r.y0 + k) * (size_t)fb->width + (size_t)r.x0;
         for (size_t i = 0; i < n; i++)
