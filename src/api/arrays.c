@@ -37,9 +37,15 @@ static inline size_t stride_of(const struct hgl_array *a)
     return a->stride ? (size_t)a->stride : (size_t)a->size * type_size(a->type);
 }
 
+/* Element i of array a, whose elements are stride bytes apart. */
+static inline const void *element_at(const struct hgl_array *a, size_t stride, size_t i)
+{
+    return (const char *)a->ptr + i * stride;
+}
+
 static inline const void *element(const struct hgl_array *a, size_t i)
 {
-    return (const char *)a->ptr + i * stride_of(a);
+    return element_at(a, stride_of(a), i);
 }
 
 /* Component k of element p as a double, without conversion (positions). */
@@ -140,6 +146,12 @@ static GLboolean array_edge_flag(const struct hgl_context *ctx, size_t i)
     return *(const GLboolean *)element(&ctx->edge_flag_array, i) ? GL_TRUE : GL_FALSE;
 }
 
+/* Element i's color index from the index array (which must be enabled). */
+static float array_index(const struct hgl_context *ctx, size_t i)
+{
+    return hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
+}
+
 /* The array elements other than the position: the current attributes of
  * element i (spec 2.8, ArrayElement). */
 static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], float tc[4],
@@ -149,7 +161,7 @@ static void array_attributes(struct hgl_context *ctx, size_t i, float color[4], 
     if (ctx->edge_flag_array.enabled)
         ctx->current_edge_flag = array_edge_flag(ctx, i);
     if (ctx->index_array.enabled)
-        ctx->current_index = hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0));
+        ctx->current_index = array_index(ctx, i);
 }
 
 static inline void position_at(const struct hgl_array *a, const void *p, double out[4])
@@ -286,12 +298,11 @@ static void save_element(struct hgl_context *ctx, size_t i)
     GLboolean e = GL_FALSE;
     array_values(ctx, i, c, tc, n);
     if (ctx->edge_flag_array.enabled)
-        e = *(const GLboolean *)element(&ctx->edge_flag_array, i) ? GL_TRUE : GL_FALSE;
+        e = array_edge_flag(ctx, i);
     if (ctx->vertex_array.enabled)
         position_at(&ctx->vertex_array, element(&ctx->vertex_array, i), p);
     if (ctx->index_array.enabled)
-        hgl_dl_save_f(ctx, glIndexf,
-                      hgl_to_float(fetch_raw(ctx->index_array.type, element(&ctx->index_array, i), 0)));
+        hgl_dl_save_f(ctx, glIndexf, array_index(ctx, i));
     hgl_dl_save_element(ctx, ctx->color_array.enabled ? c : NULL,
                         ctx->texcoord_array.enabled ? tc : NULL,
                         ctx->normal_array.enabled ? n : NULL,
@@ -429,18 +440,18 @@ static void strides_of(const struct hgl_context *ctx, struct strides *s)
 static inline void gather_element(const struct hgl_context *ctx, const struct strides *s, size_t i,
                                   struct hgl_vertex *v)
 {
-    position_at(&ctx->vertex_array, (const char *)ctx->vertex_array.ptr + i * s->pos, v->obj);
+    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
+                           *ta = &ctx->texcoord_array, *na = &ctx->normal_array;
+    position_at(pa, element_at(pa, s->pos, i), v->obj);
     memcpy(v->color, ctx->current_color, sizeof v->color);
     memcpy(v->texcoord, ctx->current_texcoord, sizeof v->texcoord);
     memcpy(v->normal, ctx->current_normal, sizeof v->normal);
-    if (ctx->color_array.enabled)
-        color_at(&ctx->color_array, (const char *)ctx->color_array.ptr + i * s->color, v->color);
-    if (ctx->texcoord_array.enabled)
-        texcoord_at(&ctx->texcoord_array, (const char *)ctx->texcoord_array.ptr + i * s->tex,
-                    v->texcoord);
-    if (ctx->normal_array.enabled)
-        normal_at(&ctx->normal_array, (const char *)ctx->normal_array.ptr + i * s->normal,
-                  v->normal);
+    if (ca->enabled)
+        color_at(ca, element_at(ca, s->color, i), v->color);
+    if (ta->enabled)
+        texcoord_at(ta, element_at(ta, s->tex, i), v->texcoord);
+    if (na->enabled)
+        normal_at(na, element_at(na, s->normal, i), v->normal);
     v->edge_flag = (ctx->edge_flag_array.enabled ? array_edge_flag(ctx, i)
                                                  : ctx->current_edge_flag) != GL_FALSE;
 }
@@ -454,6 +465,7 @@ struct gather_job {
     const void *indices;
     GLenum itype;
     uint32_t *slot;     /* glDrawElements' slot of each index's first use, or NULL */
+    struct strides st;
 };
 
 /* Thread index of count gathers its share of the elements into ctx->verts.
@@ -470,8 +482,6 @@ static void gather_job(void *arg, int index, int count)
     const void *indices = g->indices; /* (in locals: the loop calls out) */
     const GLenum itype = g->itype;
     const size_t first = g->first;
-    struct strides st;
-    strides_of(ctx, &st);
     size_t lo, hi;
     hgl_pool_range(g->count, index, count, &lo, &hi);
     for (size_t k = lo; k < hi; k++) {
@@ -486,7 +496,7 @@ static void gather_job(void *arg, int index, int count)
                 continue;
             }
         }
-        gather_element(ctx, &st, i, v);
+        gather_element(ctx, &g->st, i, v);
         /* lighting (which tracks the color material through the context) is
          * done alone; without it this only copies the color */
         hgl_finish_vertex(ctx, v);
@@ -522,8 +532,7 @@ static const void *indices_from(const void *indices, GLenum itype, size_t k)
 {
     if (!indices)
         return NULL;
-    const size_t size = itype == GL_UNSIGNED_BYTE ? 1 : itype == GL_UNSIGNED_SHORT ? 2 : 4;
-    return (const char *)indices + k * size;
+    return (const char *)indices + k * type_size(itype);
 }
 
 /* What a draw leaves in the context, from its last element: the index
@@ -533,11 +542,8 @@ static void leave_current(struct hgl_context *ctx, size_t count, const void *ind
                           GLenum itype, size_t first, bool slot)
 {
     /* the index array leaves the current index at the last element's */
-    if (ctx->index_array.enabled) {
-        const struct hgl_array *a = &ctx->index_array;
-        size_t last = draw_element(indices, itype, first, count - 1);
-        ctx->current_index = hgl_to_float(fetch_raw(a->type, element(a, last), 0));
-    }
+    if (ctx->index_array.enabled)
+        ctx->current_index = array_index(ctx, draw_element(indices, itype, first, count - 1));
     /* lighting with color material leaves the material at the last
      * vertex's color, copied or not */
     if (slot && ctx->lighting_enabled && ctx->color_material) {
@@ -580,9 +586,9 @@ static bool can_source(const struct hgl_context *ctx, enum hgl_prim prim)
  * made once, in the order of first use, and drawn through remap, so that it
  * is also transformed once.  Without lighting the vertices are made as they
  * are transformed (hgl_draw_sourced); with it, here, one after the other
- * (lighting tracks the color material through the context). */
-/* The cache's draw: false when its arrays cannot be had (then the caller
- * gathers each use, as without a cache). */
+ * (lighting tracks the color material through the context).  False when
+ * its arrays cannot be had (then the caller gathers each use, as without a
+ * cache). */
 static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
                         const void *indices, GLenum itype, uint32_t *slot)
 {
@@ -604,15 +610,14 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
         }
         remap[k] = slot[i];
     }
+    struct strides st;
+    strides_of(ctx, &st);
     if (can_source(ctx, prim)) {
-        struct element_source src = {ctx, NULL, 0, 0, elem, {0, 0, 0, 0}};
-        strides_of(ctx, &src.st);
+        struct element_source src = {ctx, NULL, 0, 0, elem, st};
         leave_current(ctx, count, indices, itype, 0, true);
         hgl_draw_sourced(ctx, prim, element_vertex, &src, nv, remap, count);
         return true;
     }
-    struct strides st;
-    strides_of(ctx, &st);
     for (size_t k = 0; k < nv; k++) {
         gather_element(ctx, &st, elem[k], &ctx->verts[k]);
         hgl_finish_vertex(ctx, &ctx->verts[k]);
@@ -662,21 +667,13 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
             }
         }
     }
-    /* without lighting, filled polygons are made as they are transformed */
-    if (!slot && can_source(ctx, prim)) {
-        const size_t step = independent(prim) ? PIECE : count;
-        for (size_t k = 0; k < count; k += step) {
-            const size_t m = count - k < step ? count - k : step;
-            struct element_source src = {ctx, indices_from(indices, itype, k), itype,
-                                         indices ? 0 : first + k, NULL, {0, 0, 0, 0}};
-            strides_of(ctx, &src.st);
-            hgl_draw_sourced(ctx, prim, element_vertex, &src, m, NULL, m);
-        }
-        leave_current(ctx, count, indices, itype, first, false);
-        return;
-    }
-    const size_t piece = !slot && independent(prim) && count > PIECE ? PIECE : count;
-    if (piece > ctx->cap_verts) {
+    /* Without lighting, filled polygons are made as they are transformed;
+     * the rest is gathered into ctx->verts.  Independent primitives without
+     * the cache go through in pieces. */
+    const bool source = !slot && can_source(ctx, prim);
+    const size_t step = !slot && independent(prim) ? PIECE : count;
+    const size_t piece = step < count ? step : count;
+    if (!source && piece > ctx->cap_verts) {
         struct hgl_vertex *p = piece > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->verts, piece * sizeof *p);
         if (!p) {
             hgl_error(ctx, GL_OUT_OF_MEMORY);
@@ -685,29 +682,32 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         ctx->verts = p;
         ctx->cap_verts = piece;
     }
-    if (piece < count) {
-        for (size_t k = 0; k < count; k += piece) {
-            const size_t m = count - k < piece ? count - k : piece;
-            struct gather_job job = {ctx, m, indices ? 0 : first + k, indices_from(indices, itype, k),
-                                     itype, NULL};
+    if (slot && max < UINT32_MAX && hgl_draw_can_index(ctx, prim) &&
+        draw_unique(ctx, prim, count, indices, itype, slot))
+        return;
+    if (slot && pool) { /* the first uses, for the threads to read */
+        for (size_t k = 0; k < count; k++) {
+            size_t i = draw_element(indices, itype, 0, k);
+            if (slot[i] == UINT32_MAX)
+                slot[i] = (uint32_t)k;
+        }
+    }
+    struct strides st;
+    strides_of(ctx, &st);
+    for (size_t k = 0; k < count; k += step) {
+        const size_t m = count - k < step ? count - k : step;
+        const void *ix = indices_from(indices, itype, k);
+        const size_t f = indices ? 0 : first + k;
+        if (source) {
+            struct element_source src = {ctx, ix, itype, f, NULL, st};
+            hgl_draw_sourced(ctx, prim, element_vertex, &src, m, NULL, m);
+        } else {
+            struct gather_job job = {ctx, m, f, ix, itype, slot, st};
             hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);
             hgl_draw_vertices(ctx, prim, ctx->verts, m);
         }
-        leave_current(ctx, count, indices, itype, first, false);
-    } else if (!(slot && max < UINT32_MAX && hgl_draw_can_index(ctx, prim) &&
-                 draw_unique(ctx, prim, count, indices, itype, slot))) {
-        if (slot && pool) { /* the first uses, for the threads to read */
-            for (size_t k = 0; k < count; k++) {
-                size_t i = draw_element(indices, itype, 0, k);
-                if (slot[i] == UINT32_MAX)
-                    slot[i] = (uint32_t)k;
-            }
-        }
-        struct gather_job job = {ctx, count, first, indices, itype, slot};
-        hgl_pool_run(pool, gather_job, &job);
-        leave_current(ctx, count, indices, itype, first, slot != NULL);
-        hgl_draw_vertices(ctx, prim, ctx->verts, count);
     }
+    leave_current(ctx, count, indices, itype, first, slot != NULL);
 }
 
 GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
