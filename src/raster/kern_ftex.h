@@ -112,6 +112,18 @@ static inline float hgl_ftex_log2(float m)
     return l;
 }
 
+/* The level of detail from the texel-space derivatives (du/dx, du/dy,
+ * dv/dx, dv/dy): log2 of the larger of the two lengths, clamped to
+ * GL_TEXTURE_MIN_LOD and MAX_LOD. */
+static inline float hgl_ftex_lambda(const struct hgl_ftex_chunk *c, float ux, float uy, float vx,
+                                    float vy)
+{
+    const float A = ux * ux + vx * vx, B = uy * uy + vy * vy;
+    float l = 0.5f * hgl_ftex_log2(A > B ? A : B);
+    l = l > c->lmin ? l : c->lmin;
+    return l < c->lmax ? l : c->lmax;
+}
+
 /* The starting values are those of the first pixel of the aligned group of
  * HGL_CHUNK pixels that holds x0 (kernels.h: a chunk never leaves its
  * group), so that a pixel's value does not depend on where the chunk
@@ -149,11 +161,7 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
     c->affine = f->affine;
     c->lam = 0.0f;
     if (f->affine) { /* the derivatives of hgl_ftex_coords with Q_x = Q_y = 0, q = 1 */
-        const float ux = c->S0 * c->w, uy = c->S1 * c->w, vx = c->T0 * c->h, vy = c->T1 * c->h;
-        const float A = ux * ux + vx * vx, B = uy * uy + vy * vy;
-        float l = 0.5f * hgl_ftex_log2(A > B ? A : B);
-        l = l > c->lmin ? l : c->lmin;
-        c->lam = l < c->lmax ? l : c->lmax;
+        c->lam = hgl_ftex_lambda(c, c->S0 * c->w, c->S1 * c->w, c->T0 * c->h, c->T1 * c->h);
     }
 }
 
@@ -172,14 +180,9 @@ static inline void hgl_ftex_coords(const struct hgl_ftex_chunk *c, float fi, flo
     const float ss = sp * iq, tt = tp * iq;
     const float ux = (c->S0 - ss * c->Q0) * iq * c->w, uy = (c->S1 - ss * c->Q1) * iq * c->w;
     const float vx = (c->T0 - tt * c->Q0) * iq * c->h, vy = (c->T1 - tt * c->Q1) * iq * c->h;
-    const float A = ux * ux + vx * vx, B = uy * uy + vy * vy;
-    const float m = A > B ? A : B;
-    float l = 0.5f * hgl_ftex_log2(m);
-    l = l > c->lmin ? l : c->lmin;
-    l = l < c->lmax ? l : c->lmax;
     *s = ss;
     *t = tt;
-    *lambda = l;
+    *lambda = hgl_ftex_lambda(c, ux, uy, vx, vy);
 }
 
 /* The levels a pixel samples: la alone (la == lb), or (1 - f) la + f lb;
