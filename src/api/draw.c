@@ -213,7 +213,8 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
     memcpy(vs->texture_matrix, tm->m[tm->depth - 1], sizeof vs->texture_matrix);
     vs->texturing = texturing;
     vs->eye_position = ctx->fog;
-    static const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    double identity[16];
+    hgl_mat_identity(identity);
     vs->texture_identity = memcmp(vs->texture_matrix, identity, sizeof identity) == 0;
     vs->texgen = false;
     bool sphere = false;
@@ -313,6 +314,12 @@ static size_t chunks_max_of(int nb)
     return (BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK * (size_t)nb;
 }
 
+/* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
+static size_t chunk_end(const struct draw_job *j, size_t c)
+{
+    return (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
+}
+
 /* The bands of rows [b0, b1] of a prepared triangle's box (of nb bands). */
 static void box_bands(const struct hgl_prepared *p, int nb, int *b0, int *b1)
 {
@@ -344,8 +351,7 @@ static void raster_job(void *arg, int index, int count)
             break;
         uint32_t *cnt = ctx->bin_count + c * n;
         memset(cnt, 0, n * sizeof *cnt);
-        const size_t end = (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
-        for (size_t t = c * SETUP_CHUNK; t < end; t++) {
+        for (size_t t = c * SETUP_CHUNK, end = chunk_end(j, c); t < end; t++) {
             struct hgl_prepared *p = &ctx->batch_prep[t];
             ok[t] = prepare(j, t, p);
             if (!ok[t])
@@ -375,8 +381,7 @@ static void raster_job(void *arg, int index, int count)
         if (c >= chunks)
             break;
         uint32_t *pos = at + c * n;
-        const size_t end = (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
-        for (size_t t = c * SETUP_CHUNK; t < end; t++) {
+        for (size_t t = c * SETUP_CHUNK, end = chunk_end(j, c); t < end; t++) {
             if (!ok[t])
                 continue;
             int b0, b1;
