@@ -7,6 +7,15 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdbool.h>
+
+/* Are the four finite?  x - x is +0 for a finite x and NaN for an infinity
+ * or a NaN, so the sum is 0 exactly when all four are finite (cheaper than
+ * four isfinite on the way of every vertex). */
+static inline bool hgl_finite4f(const float c[4])
+{
+    return (c[0] - c[0]) + (c[1] - c[1]) + (c[2] - c[2]) + (c[3] - c[3]) == 0.0f;
+}
 
 /* double to float; values beyond the float range become +-infinity. */
 static inline float hgl_to_float(double d)

@@ -10,6 +10,7 @@
 #include <math.h>
 
 #include "exact.h"
+#include "math/convert.h"
 
 void hgl_fold_vertex(const struct hgl_raster_state *st, const float clip[4], double out[3])
 {
@@ -151,13 +152,6 @@ bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *
     return box->x0 < box->x1 && box->y0 < box->y1;
 }
 
-/* Are the four finite?  x - x is +0 for a finite x and NaN for an infinity
- * or a NaN, so the sum is 0 exactly when all four are finite. */
-static bool finite4(const float c[4])
-{
-    return (c[0] - c[0]) + (c[1] - c[1]) + (c[2] - c[2]) + (c[3] - c[3]) == 0.0f;
-}
-
 /* The three vertices folded (hgl_fold_vertex); false when one is not
  * finite. */
 static bool fold3(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
@@ -165,7 +159,7 @@ static bool fold3(const struct hgl_raster_state *st, const struct hgl_rvertex *v
 {
     const struct hgl_rvertex *vs[3] = {v0, v1, v2};
     for (int i = 0; i < 3; i++) {
-        if (!finite4(vs[i]->clip))
+        if (!hgl_finite4f(vs[i]->clip))
             return false;
         hgl_fold_vertex(st, vs[i]->clip, V[i]);
     }

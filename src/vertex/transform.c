@@ -42,7 +42,7 @@ static void sphere_map(const double eye[4], const double n[3], double *s, double
  * product then). */
 static bool identity_texcoords(const float tc[4], float out[4])
 {
-    if (!((tc[0] - tc[0]) + (tc[1] - tc[1]) + (tc[2] - tc[2]) + (tc[3] - tc[3]) == 0.0f))
+    if (!hgl_finite4f(tc))
         return false;
     /* all four signs set: each coordinate as it is (a zero is -0); else
      * x + 0, which is x, or +0 for a zero of either sign */
