@@ -264,17 +264,17 @@ struct hgl_context {
     struct hgl_rvertex *rverts;
     size_t cap_rverts;
     size_t (*batch_idx)[4];         /* a batch's triangles: vertex indices, provoking vertex */
-    /* the threads' batches (src/api/draw.c): each triangle set up, whether
-     * it draws, and the bands' lists of triangles */
-    bool *batch_ok;
+    /* the threads' batches (src/api/draw.c): each triangle set up, and the
+     * screen tiles' lists of triangles */
     struct hgl_prepared *batch_prep;
-    uint32_t *bin_count;            /* per chunk and band: the chunk's triangles there */
-    uint32_t *bin_place;            /* per thread: the lists' starts, the chunks' places */
-    uint32_t *bin_list;             /* the bands' lists, one after the other */
-    int bin_bands;                  /* the bands these are allocated for */
+    /* per chunk of the batch: its tiles' lists (bin_list), where each
+     * tile's starts (bin_start), and scratch for making them (bin_pos); per
+     * tile, the chunks that have triangles there (bit c for chunk c) */
+    uint32_t *bin_start, *bin_pos, *bin_list;
+    atomic_uint *bin_mask;
+    int bin_tiles;                  /* the tiles these are allocated for */
     atomic_uint chunk_next;         /* the next chunk for a thread to set up */
-    atomic_uint chunk_fill;         /* the next chunk to put into the lists */
-    atomic_uint band_next;          /* the next band for a thread to take */
+    atomic_uint tile_next;          /* the next tile for a thread to take */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

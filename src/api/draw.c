@@ -245,23 +245,21 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 }
 
 /* Triangles go through in batches: the assembler's index triples are
- * collected, then the threads draw the batch in three steps.
- *  1. The threads take chunks of SETUP_CHUNK triangles as they come free,
- *     set them up into ctx->batch_prep, and count, for every band of
- *     HGL_BAND_ROWS rows, the chunk's triangles whose box meets the band.
- *  2. After a barrier, the chunks' triangles go into the bands' lists (the
- *     counts give every chunk its place in each list, so that a band's list
- *     holds the batch's triangles in order), again chunk by chunk to
- *     whoever is free.
- *  3. After a second barrier, the threads take bands one at a time, each
- *     the next one nobody has taken yet, and draw the band's triangles in
- *     its rows.  A thread that is slowed down (by the machine, or by a band
- *     full of work) takes fewer chunks and bands; the others take more.
+ * collected, then the threads draw the batch in two steps.
+ *  1. The threads take chunks of SETUP_CHUNK triangles as they come free
+ *     and set them up into ctx->batch_prep.  The chunk's triangles then go
+ *     into the chunk's own lists, one per screen tile (HGL_TILE_W x
+ *     HGL_TILE_H) that a triangle's box meets, in order.
+ *  2. After a barrier, the threads take tiles one at a time, each the next
+ *     one nobody has taken yet, and draw the tile's triangles in it: the
+ *     chunks' lists for that tile, chunk after chunk, so in primitive order.
+ * A thread that is slowed down (by the machine, or by a tile full of work)
+ * takes fewer chunks and tiles; the others take more.
  * So every triangle is set up once, by one thread, and every pixel is
  * written by one thread, in primitive order, with the same arithmetic as
  * with one thread: the image is bit-identical whatever the thread count. */
 #define BATCH 2048
-#define SETUP_CHUNK 64            /* triangles a thread takes at a time to set up */
+#define SETUP_CHUNK 128           /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
 
@@ -275,7 +273,7 @@ struct draw_job {
     size_t n;
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
-    int nbands;                   /* the framebuffer's bands of HGL_BAND_ROWS rows */
+    int tiles_x, tiles_y;         /* the framebuffer's tiles, across and down */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
 };
 
@@ -308,11 +306,8 @@ static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
            hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
 }
 
-/* The most chunks a batch has, times nb: the size of a table of counts. */
-static size_t chunks_max_of(int nb)
-{
-    return (BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK * (size_t)nb;
-}
+#define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
+_Static_assert(BATCH_CHUNKS <= 32, "a tile's chunks are the bits of a 32-bit mask");
 
 /* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
 static size_t chunk_end(const struct draw_job *j, size_t c)
@@ -320,86 +315,109 @@ static size_t chunk_end(const struct draw_job *j, size_t c)
     return (c + 1) * SETUP_CHUNK < j->ntris ? (c + 1) * SETUP_CHUNK : j->ntris;
 }
 
-/* The bands of rows [b0, b1] of a prepared triangle's box (of nb bands). */
-static void box_bands(const struct hgl_prepared *p, int nb, int *b0, int *b1)
+/* The tiles a prepared triangle's box meets: nx across and ny down from
+ * tile `first` (the box is inside the framebuffer); nx = 0 when it draws
+ * nothing. */
+struct tile_span {
+    int first, nx, ny;
+};
+
+static struct tile_span box_tiles(const struct hgl_prepared *p, int tw)
 {
-    *b0 = p->tri.box.y0 / HGL_BAND_ROWS;
-    *b1 = (p->tri.box.y1 - 1) / HGL_BAND_ROWS;
-    *b0 = *b0 < 0 ? 0 : *b0;
-    *b1 = *b1 > nb - 1 ? nb - 1 : *b1;
+    const struct hgl_rect *b = &p->tri.box;
+    const unsigned tx0 = (unsigned)b->x0 / HGL_TILE_W, ty0 = (unsigned)b->y0 / HGL_TILE_H;
+    return (struct tile_span){(int)(ty0 * (unsigned)tw + tx0),
+                              (int)((unsigned)(b->x1 - 1) / HGL_TILE_W - tx0 + 1),
+                              (int)((unsigned)(b->y1 - 1) / HGL_TILE_H - ty0 + 1)};
+}
+
+/* Set up chunk c of the batch and make its lists: for each tile b with
+ * bit c set in bin_mask[b], the triangles bin_list[c * SETUP_CHUNK * nt +
+ * k] for k from bin_start[c * (nt + 1) + b] up to the next tile's start. */
+static void bin_chunk(const struct draw_job *j, size_t c)
+{
+    struct hgl_context *ctx = j->ctx;
+    const int tw = j->tiles_x, nt = j->tiles_x * j->tiles_y;
+    const size_t t0 = c * SETUP_CHUNK, t1 = chunk_end(j, c);
+    struct tile_span span[SETUP_CHUNK];
+    int lo = nt, hi = -1;
+    for (size_t t = t0; t < t1; t++) {
+        struct tile_span *s = &span[t - t0];
+        s->nx = 0;
+        if (!prepare(j, t, &ctx->batch_prep[t]))
+            continue;
+        *s = box_tiles(&ctx->batch_prep[t], tw);
+        const int last = s->first + (s->ny - 1) * tw + s->nx - 1;
+        lo = s->first < lo ? s->first : lo;
+        hi = last > hi ? last : hi;
+    }
+    if (lo > hi)
+        return;
+    /* count each tile's triangles, then turn the counts into starts and
+     * the starts into write positions */
+    uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1), *pos = ctx->bin_pos;
+    pos += c * (size_t)nt;
+    memset(pos + lo, 0, (size_t)(hi - lo + 1) * sizeof *pos);
+    for (size_t k = 0; k < t1 - t0; k++)
+        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
+            for (int x = 0; x < span[k].nx; x++)
+                pos[b + x]++;
+    uint32_t total = 0;
+    for (int b = lo; b <= hi; b++) {
+        if (pos[b])
+            atomic_fetch_or_explicit(&ctx->bin_mask[b], 1u << c, memory_order_relaxed);
+        start[b] = total;
+        total += pos[b];
+        pos[b] = start[b];
+    }
+    start[hi + 1] = total;
+    uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
+    for (size_t k = 0; k < t1 - t0; k++)
+        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
+            for (int x = 0; x < span[k].nx; x++)
+                list[pos[b + x]++] = (uint32_t)(t0 + k);
 }
 
 static void raster_job(void *arg, int index, int count)
 {
     const struct draw_job *j = arg;
     struct hgl_context *ctx = j->ctx;
+    (void)index;
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
         for (size_t t = 0; t < j->ntris; t++)
             if (prepare(j, t, &p))
-                hgl_raster_prepared(j->st, &ctx->fb, &p, INT_MIN, INT_MAX);
+                hgl_raster_prepared(j->st, &ctx->fb, &p,
+                                    (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         return;
     }
-    const int nb = j->nbands;
-    const size_t n = (size_t)nb, chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
-    bool *ok = ctx->batch_ok;
-    /* 1: chunks of the batch, each to the first thread free to take it: set
-     * up, and count the chunk's triangles of each band */
+    const int tw = j->tiles_x, nt = j->tiles_x * j->tiles_y;
+    const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
+    /* 1: chunks of the batch, each to the first thread free to take it */
     for (;;) {
         const size_t c = atomic_fetch_add_explicit(&ctx->chunk_next, 1u, memory_order_relaxed);
         if (c >= chunks)
             break;
-        uint32_t *cnt = ctx->bin_count + c * n;
-        memset(cnt, 0, n * sizeof *cnt);
-        for (size_t t = c * SETUP_CHUNK, end = chunk_end(j, c); t < end; t++) {
-            struct hgl_prepared *p = &ctx->batch_prep[t];
-            ok[t] = prepare(j, t, p);
-            if (!ok[t])
-                continue;
-            int b0, b1;
-            box_bands(p, nb, &b0, &b1);
-            for (int b = b0; b <= b1; b++)
-                cnt[b]++;
-        }
+        bin_chunk(j, c);
     }
     hgl_pool_barrier(ctx->pool);
-    /* 2: from everyone's counts, where each band's list starts (base) and
-     * each chunk's place in it (at, this thread's own copy); then chunks,
-     * again to whoever is free, into the lists */
-    uint32_t *base = ctx->bin_place + (size_t)index * (chunks_max_of(nb) + n + 1);
-    uint32_t *at = base + n + 1, total = 0;
-    for (size_t b = 0; b < n; b++) {
-        base[b] = total;
-        for (size_t c = 0; c < chunks; c++) {
-            at[c * n + b] = total;
-            total += ctx->bin_count[c * n + b];
-        }
-    }
-    base[n] = total;
+    /* 2: the tiles, each to the first thread free to take it */
     for (;;) {
-        const size_t c = atomic_fetch_add_explicit(&ctx->chunk_fill, 1u, memory_order_relaxed);
-        if (c >= chunks)
+        const unsigned b = atomic_fetch_add_explicit(&ctx->tile_next, 1u, memory_order_relaxed);
+        if (b >= (unsigned)nt)
             break;
-        uint32_t *pos = at + c * n;
-        for (size_t t = c * SETUP_CHUNK, end = chunk_end(j, c); t < end; t++) {
-            if (!ok[t])
-                continue;
-            int b0, b1;
-            box_bands(&ctx->batch_prep[t], nb, &b0, &b1);
-            for (int b = b0; b <= b1; b++)
-                ctx->bin_list[pos[b]++] = (uint32_t)t;
+        const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
+        const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
+        /* (the chunks with triangles here; cleared for the next batch) */
+        unsigned m = atomic_load_explicit(&ctx->bin_mask[b], memory_order_relaxed);
+        atomic_store_explicit(&ctx->bin_mask[b], 0u, memory_order_relaxed);
+        for (; m; m &= m - 1) {
+            const size_t c = (size_t)__builtin_ctz(m);
+            const uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
+            const uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
+            for (uint32_t e = start[b]; e < start[b + 1]; e++)
+                hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[list[e]], r);
         }
-    }
-    hgl_pool_barrier(ctx->pool);
-    /* 3: the bands, each to the first thread free to take it */
-    for (;;) {
-        const unsigned b = atomic_fetch_add_explicit(&ctx->band_next, 1u, memory_order_relaxed);
-        if (b >= (unsigned)nb)
-            break;
-        const int y0 = (int)b * HGL_BAND_ROWS;
-        for (uint32_t e = base[b]; e < base[b + 1]; e++)
-            hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[ctx->bin_list[e]], y0,
-                                y0 + HGL_BAND_ROWS);
     }
 }
 
@@ -421,32 +439,34 @@ static bool small_batch(const struct draw_job *j)
 
 void hgl_free_bins(struct hgl_context *ctx)
 {
-    free(ctx->batch_ok);
     free(ctx->batch_prep);
-    free(ctx->bin_count);
-    free(ctx->bin_place);
+    free(ctx->bin_start);
+    free(ctx->bin_pos);
     free(ctx->bin_list);
-    ctx->batch_ok = NULL;
+    free(ctx->bin_mask);
     ctx->batch_prep = NULL;
-    ctx->bin_count = ctx->bin_place = ctx->bin_list = NULL;
-    ctx->bin_bands = 0;
+    ctx->bin_start = ctx->bin_pos = ctx->bin_list = NULL;
+    ctx->bin_mask = NULL;
+    ctx->bin_tiles = 0;
 }
 
-/* The setups, flags and band lists of the threads' batches (for nb bands),
+/* The setups, flags and tile lists of the threads' batches (for nt tiles),
  * allocated once (again when the framebuffer grows); false without them. */
-static bool bins_ready(struct hgl_context *ctx, int nb)
+static bool bins_ready(struct hgl_context *ctx, int nt)
 {
-    if (nb <= ctx->bin_bands && ctx->batch_prep)
+    if (nt <= ctx->bin_tiles && ctx->batch_prep)
         return true;
-    const size_t threads = (size_t)ctx->pool_threads, n = (size_t)nb;
+    const size_t n = (size_t)nt;
     hgl_free_bins(ctx);
-    ctx->batch_ok = malloc(BATCH * sizeof *ctx->batch_ok);
     ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
-    ctx->bin_count = malloc(chunks_max_of(nb) * sizeof *ctx->bin_count);
-    ctx->bin_place = malloc(threads * (chunks_max_of(nb) + n + 1) * sizeof *ctx->bin_place);
-    ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* every triangle in every band */
-    ctx->bin_bands = nb;
-    if (ctx->batch_ok && ctx->batch_prep && ctx->bin_count && ctx->bin_place && ctx->bin_list)
+    ctx->bin_start = malloc(BATCH_CHUNKS * (n + 1) * sizeof *ctx->bin_start);
+    ctx->bin_pos = malloc(BATCH_CHUNKS * n * sizeof *ctx->bin_pos);
+    /* every triangle of a chunk in every tile, at worst */
+    ctx->bin_list = malloc(BATCH_CHUNKS * SETUP_CHUNK * n * sizeof *ctx->bin_list);
+    ctx->bin_mask = calloc(n, sizeof *ctx->bin_mask); /* (emptied as they are drawn) */
+    ctx->bin_tiles = nt;
+    if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list &&
+        ctx->bin_mask)
         return true;
     hgl_free_bins(ctx);
     return false;
@@ -458,11 +478,12 @@ static void flush_batch(struct draw_job *j)
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
-    j->nbands = (ctx->fb.height + HGL_BAND_ROWS - 1) / HGL_BAND_ROWS;
-    if (pl && j->nbands > 0 && !small_batch(j) && bins_ready(ctx, j->nbands)) {
+    j->tiles_x = (ctx->fb.width + HGL_TILE_W - 1) / HGL_TILE_W;
+    j->tiles_y = (ctx->fb.height + HGL_TILE_H - 1) / HGL_TILE_H;
+    const int nt = j->tiles_x * j->tiles_y;
+    if (pl && nt > 0 && !small_batch(j) && bins_ready(ctx, nt)) {
         atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
-        atomic_store_explicit(&ctx->chunk_fill, 0u, memory_order_relaxed);
-        atomic_store_explicit(&ctx->band_next, 0u, memory_order_relaxed);
+        atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
         hgl_pool_run(pl, raster_job, j);
     } else {
         raster_job(j, 0, 1); /* (also if the bins could not be allocated) */

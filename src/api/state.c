@@ -132,9 +132,10 @@ struct hgl_rect hgl_scissor_rect(const struct hgl_context *ctx, struct hgl_rect 
 }
 
 /* A clear of the color, depth and stencil buffers: thread i of n clears
- * the bands of HGL_BAND_ROWS rows b with b % n == i, all three buffers of a
- * band at once. */
+ * the bands of CLEAR_BAND_ROWS rows b with b % n == i, all three buffers of
+ * a band at once. */
 #define CLEAR_PARALLEL_MIN 65536 /* pixels: fewer are cleared on the calling thread */
+#define CLEAR_BAND_ROWS 16
 
 struct clear_job {
     struct hgl_framebuffer *fb;
@@ -163,12 +164,12 @@ static void clear_job(void *arg, int index, int count)
         clear_rows(j, j->r);
         return;
     }
-    for (int b = j->r.y0 / HGL_BAND_ROWS; b * HGL_BAND_ROWS < j->r.y1; b++) {
+    for (int b = j->r.y0 / CLEAR_BAND_ROWS; b * CLEAR_BAND_ROWS < j->r.y1; b++) {
         if (b % count != index)
             continue;
         struct hgl_rect r = j->r;
-        r.y0 = b * HGL_BAND_ROWS > r.y0 ? b * HGL_BAND_ROWS : r.y0;
-        r.y1 = (b + 1) * HGL_BAND_ROWS < r.y1 ? (b + 1) * HGL_BAND_ROWS : r.y1;
+        r.y0 = b * CLEAR_BAND_ROWS > r.y0 ? b * CLEAR_BAND_ROWS : r.y0;
+        r.y1 = (b + 1) * CLEAR_BAND_ROWS < r.y1 ? (b + 1) * CLEAR_BAND_ROWS : r.y1;
         clear_rows(j, r);
     }
 }

@@ -220,8 +220,16 @@ struct hgl_prepared {
     bool tex_affine;               /* w and q equal at the vertices: S/Q affine on screen */
 };
 
-/* Rows are shared out between threads in bands of this many rows. */
-#define HGL_BAND_ROWS 16
+/* The screen is shared out between threads in tiles of HGL_TILE_W x
+ * HGL_TILE_H pixels, aligned to multiples of those; a triangle's part in a
+ * tile is rejected or accepted whole where the edge and plane functions
+ * allow it, else in blocks of HGL_BLOCK_ROWS rows, rejected or accepted
+ * whole the same way, then in the pixel loop's chunks (accepted whole from
+ * their ends) and pixels.  HGL_TILE_W is a multiple of HGL_CHUNK, so that
+ * tiles cut no chunk. */
+#define HGL_TILE_W 256
+#define HGL_TILE_H 16
+#define HGL_BLOCK_ROWS 8
 
 /* Set up triangle (v0, v1, v2) for drawing; false when nothing can be drawn.
  * `provoking` gives the color under GL_FLAT. */
@@ -239,11 +247,11 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
                         const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                         const struct hgl_rvertex *provoking, struct hgl_prepared *p);
 
-/* Rasterize a prepared triangle in the rows [y0, y1) of its box.  Threads
- * given disjoint rows may run this on the same framebuffer at once; each
- * pixel's result is the same however the rows are shared out. */
+/* Rasterize a prepared triangle in the part of its box inside r.  Threads
+ * given disjoint rectangles may run this on the same framebuffer at once;
+ * each pixel's result is the same however the screen is shared out. */
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, int y0, int y1);
+                         const struct hgl_prepared *p, struct hgl_rect r);
 
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the

@@ -24,13 +24,17 @@
 #include <math.h>
 #include <string.h>
 
+_Static_assert(HGL_TILE_W % HGL_CHUNK == 0, "tiles cut no chunk of the pixel loop");
+
 /* What the pixel loop reads: the prepared triangle and where it goes. */
 struct tri_ctx {
     const struct hgl_raster_state *st;
     struct hgl_framebuffer *fb;
     const struct hgl_tri_setup *tri;
     const struct hgl_prepared *p;
-    int y0, y1;                    /* the rows [y0, y1) of the box to draw */
+    int x0, x1, y0, y1;            /* the part of the box to draw: [x0, x1) x [y0, y1) */
+    bool edges_in;                 /* every pixel of it certainly inside the three edges */
+    bool planes_in;                /* ... and inside the near, far and user clip planes */
     const struct hgl_kernels *k;   /* the data-parallel stages */
 };
 
@@ -308,7 +312,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     const bool zk = depth && !st->stencil_test && !late && fb->depth_max <= 0x7fffffffu;
     /* the color stage: smooth color, written as it is */
     const bool ck = smooth && !tex && !ops && st->color_mask == 15u;
-    const bool planes = tri->test_depth_planes || tri->nclip || st->polygon_stipple;
+    /* the near, far and user clip planes, unless the part is inside them all */
+    const bool edges_in = t->edges_in;
+    const bool dplanes = tri->test_depth_planes && !t->planes_in;
+    const int nclip = t->planes_in ? 0 : tri->nclip;
+    const bool planes = dplanes || nclip || st->polygon_stipple;
     /* the single-precision texture stage of GL_FASTEST (kern_ftex.h): the
      * states it computes, with nothing after texturing but the write, and
      * the depth test (if any) already done by the depth stage */
@@ -361,10 +369,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     /* A small triangle's rows are mostly each a cache line or two of the
      * depth and color buffers, not yet in cache: ask for all of them at
      * once, so that their misses overlap instead of coming row by row. */
-    if (tri->box.y1 - tri->box.y0 <= 16 && tri->box.x1 - tri->box.x0 <= 32)
-        for (int y = t->y0; y < t->y1; y++) {
-            const size_t a = (size_t)y * (size_t)fb->width + (size_t)tri->box.x0;
-            const size_t b = a + (size_t)(tri->box.x1 - tri->box.x0 - 1);
+    const int px0 = t->x0, px1 = t->x1, py0 = t->y0, py1 = t->y1;
+    if (py1 - py0 <= 16 && px1 - px0 <= 32)
+        for (int y = py0; y < py1; y++) {
+            const size_t a = (size_t)y * (size_t)fb->width + (size_t)px0;
+            const size_t b = a + (size_t)(px1 - px0 - 1);
             if (depth) {
                 __builtin_prefetch(fb->depth + a, 1);
                 __builtin_prefetch(fb->depth + b, 1);
@@ -372,22 +381,23 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
             __builtin_prefetch(fb->color + 4 * a, 1);
             __builtin_prefetch(fb->color + 4 * b, 1);
         }
-    for (int y = t->y0; y < t->y1; y++) {
+    struct span_cache cache = {.seg = -1};
+    for (int y = py0; y < py1; y++) {
         const double py = y + 0.5;
         const double r0 = tri->e[0][1] * py + tri->e[0][2];
         const double r1 = tri->e[1][1] * py + tri->e[1][2];
         const double r2 = tri->e[2][1] * py + tri->e[2][2];
-        const double rn = tri->test_depth_planes ? tri->near[1] * py + tri->near[2] : 0.0;
-        const double rf = tri->test_depth_planes ? tri->far[1] * py + tri->far[2] : 0.0;
+        const double rn = dplanes ? tri->near[1] * py + tri->near[2] : 0.0;
+        const double rf = dplanes ? tri->far[1] * py + tri->far[2] : 0.0;
         const double rz = tri->zplane[1] * py + tri->zplane[2];
         const double rs = tex ? t->p->S[1] * py + t->p->S[2] : 0.0;
         const double rt = tex ? t->p->T[1] * py + t->p->T[2] : 0.0;
         const double rq = tex ? t->p->Q[1] * py + t->p->Q[2] : 0.0;
-        struct span_cache cache = {.seg = -1};
-        int xs = tri->box.x0, xe = tri->box.x1;
+        cache.seg = -1; /* (a new row: nothing of it cached) */
+        int xs = px0, xe = px1;
         /* (a box a few pixels wide is tested whole: cheaper than the three
          * divisions of narrowing it) */
-        if (xe - xs > 12 && (!narrow_span(tri->e[0][0], r0, tri->band[0], &xs, &xe) ||
+        if (!edges_in && xe - xs > 12 && (!narrow_span(tri->e[0][0], r0, tri->band[0], &xs, &xe) ||
                              !narrow_span(tri->e[1][0], r1, tri->band[1], &xs, &xe) ||
                              !narrow_span(tri->e[2][0], r2, tri->band[2], &xs, &xe)))
             continue;
@@ -424,7 +434,10 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
              * inline (what every kernel does with such a span anyway) */
             const bool short_span = n < 4;
             unsigned any = 0;
-            if (short_span) {
+            if (edges_in) {
+                memset(cov, 1, (size_t)n); /* the block was accepted whole */
+                any = 1;
+            } else if (short_span) {
                 for (int i = 0; i < n; i++)
                     any |= cov[i] = hgl_ref_cov(&ca, x0 + i);
             } else if (n >= 16 && chunk_inside(&ca, x0, n)) {
@@ -442,10 +455,10 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                         cov[i] = doubtful_inside(tri, x0 + i, y, r0, r1, r2);
                     if (planes && cov[i]) {
                         const double px = x0 + i + 0.5;
-                        if (tri->test_depth_planes &&
+                        if (dplanes &&
                             !(tri->near[0] * px + rn >= 0.0 && tri->far[0] * px + rf >= 0.0))
                             cov[i] = 0;
-                        else if (tri->nclip && !inside_clip_planes(tri, px, py))
+                        else if (nclip && !inside_clip_planes(tri, px, py))
                             cov[i] = 0;
                         else if (st->polygon_stipple &&
                                  !(st->stipple_mask[y & 31] >> ((x0 + i) & 31) & 1))
@@ -613,22 +626,149 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
     return true;
 }
 
-void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, int y0, int y1)
+/* The values of f[0] px + (f[1] py + f[2]) at the pixel centres of r, as
+ * the pixel loop computes them, lie between the least and the greatest of
+ * their values at r's four corner pixels: each rounded operation is
+ * monotonic, so the computed value is monotonic in px and in py, in the
+ * same direction across the whole rectangle.  False when a corner's value is
+ * NaN (then nothing is known). */
+static bool rect_range(const double f[3], struct hgl_rect r, double *lo, double *hi)
 {
-    struct tri_ctx t = {st,
-                        fb,
-                        &p->tri,
-                        p,
-                        y0 > p->tri.box.y0 ? y0 : p->tri.box.y0,
-                        y1 < p->tri.box.y1 ? y1 : p->tri.box.y1,
-                        hgl_kernels()};
-    if (t.y0 >= t.y1)
+    const double xa = r.x0 + 0.5, xb = r.x1 - 0.5;
+    const double ra = f[1] * (r.y0 + 0.5) + f[2], rb = f[1] * (r.y1 - 0.5) + f[2];
+    const double v[4] = {f[0] * xa + ra, f[0] * xb + ra, f[0] * xa + rb, f[0] * xb + rb};
+    double l = v[0], h = v[0];
+    for (int i = 1; i < 4; i++) {
+        l = v[i] < l ? v[i] : l;
+        h = v[i] > h ? v[i] : h;
+    }
+    *lo = l;
+    *hi = h;
+    return v[0] == v[0] && v[1] == v[1] && v[2] == v[2] && v[3] == v[3];
+}
+
+/* Decide the pixels of r at once where the tests allow it: false when no
+ * pixel of r can be drawn (all certainly outside one edge, or outside one
+ * plane); otherwise t->edges_in says that every pixel is certainly inside
+ * the three edges (beyond the band of doubt, so the coverage stage would
+ * answer 1 at each), and t->planes_in that every pixel is inside the near,
+ * far and user clip planes.  These are the answers the pixels themselves
+ * would give. */
+static bool classify_rect(const struct hgl_tri_setup *tri, struct hgl_rect r, struct tri_ctx *t)
+{
+    double lo, hi;
+    bool in = true;
+    for (int k = 0; k < 3; k++) {
+        if (!rect_range(tri->e[k], r, &lo, &hi)) {
+            in = false;
+            continue;
+        }
+        if (hi < -tri->band[k])
+            return false;
+        in = in && lo > tri->band[k];
+    }
+    bool pin = true;
+    const double(*pl[2 + HGL_MAX_CLIP_PLANES])[3];
+    int np = 0;
+    if (tri->test_depth_planes) {
+        pl[np++] = &tri->near;
+        pl[np++] = &tri->far;
+    }
+    for (int i = 0; i < tri->nclip; i++)
+        pl[np++] = &tri->clip[i];
+    for (int i = 0; i < np; i++) {
+        if (!rect_range(*pl[i], r, &lo, &hi)) {
+            pin = false;
+            continue;
+        }
+        if (hi < 0.0)
+            return false;
+        pin = pin && lo >= 0.0;
+    }
+    t->edges_in = in;
+    t->planes_in = pin;
+    return true;
+}
+
+/* Draw the part r of the box with fn, as classified (t->edges_in,
+ * t->planes_in).  With `blocks`, a part not accepted whole goes block by
+ * block of HGL_BLOCK_ROWS rows, each again rejected or accepted whole
+ * where it can be. */
+static inline void raster_part(raster_fn fn, struct tri_ctx *t, struct hgl_rect r, bool blocks)
+{
+    t->x0 = r.x0;
+    t->x1 = r.x1;
+    if (!blocks || (t->edges_in && t->planes_in) || r.y1 - r.y0 <= HGL_BLOCK_ROWS) {
+        t->y0 = r.y0;
+        t->y1 = r.y1;
+        fn(t);
         return;
+    }
+    for (int y = r.y0; y < r.y1;) {
+        const int end = (y / HGL_BLOCK_ROWS + 1) * HGL_BLOCK_ROWS;
+        const struct hgl_rect b = {r.x0, y, r.x1, end < r.y1 ? end : r.y1};
+        if (classify_rect(t->tri, b, t)) {
+            t->y0 = b.y0;
+            t->y1 = b.y1;
+            fn(t);
+        }
+        y = b.y1;
+    }
+}
+
+void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
+                         const struct hgl_prepared *p, struct hgl_rect r)
+{
+    const struct hgl_rect *box = &p->tri.box;
+    r.x0 = r.x0 > box->x0 ? r.x0 : box->x0;
+    r.y0 = r.y0 > box->y0 ? r.y0 : box->y0;
+    r.x1 = r.x1 < box->x1 ? r.x1 : box->x1;
+    r.y1 = r.y1 < box->y1 ? r.y1 : box->y1;
+    if (r.x0 >= r.x1 || r.y0 >= r.y1)
+        return;
+    struct tri_ctx t = {st, fb, &p->tri, p, 0, 0, 0, 0, false, false, hgl_kernels()};
     const bool depth = st->depth_test && fb->depth;
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
-    raster_fns[(depth ? 8 : 0) + (p->smooth ? 4 : 0) + (tex ? 2 : 0) + (ops ? 1 : 0)](&t);
+    const raster_fn fn =
+        raster_fns[(depth ? 8 : 0) + (p->smooth ? 4 : 0) + (tex ? 2 : 0) + (ops ? 1 : 0)];
+    /* Rows as wide as the box all hold pixels of the triangle (it touches
+     * its box's sides) and never lie inside it whole: where no plane cuts
+     * the triangle, such a part is drawn as it is, without classifying. */
+    const bool planes = p->tri.test_depth_planes || p->tri.nclip;
+    if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
+        raster_part(fn, &t, r, false);
+        return;
+    }
+    /* The screen tiles r meets, row by row of tiles, each tile rejected or
+     * accepted whole where it can be.  Neighbours in a row that classify
+     * alike are drawn as one part (one span per row instead of one per
+     * tile: the pixels and their values are the same). */
+    for (int ty = r.y0 / HGL_TILE_H * HGL_TILE_H; ty < r.y1; ty += HGL_TILE_H) {
+        const int y0 = ty > r.y0 ? ty : r.y0;
+        const int y1 = ty + HGL_TILE_H < r.y1 ? ty + HGL_TILE_H : r.y1;
+        struct hgl_rect run = {0, y0, 0, y1};
+        int run_class = -1; /* -1 none, else edges_in + 2 planes_in */
+        for (int tx = r.x0 / HGL_TILE_W * HGL_TILE_W; tx < r.x1 + HGL_TILE_W; tx += HGL_TILE_W) {
+            int c = -1; /* (past the end: the last run is drawn) */
+            struct hgl_rect tr = {tx > r.x0 ? tx : r.x0, y0,
+                                  tx + HGL_TILE_W < r.x1 ? tx + HGL_TILE_W : r.x1, y1};
+            if (tx < r.x1 && classify_rect(&p->tri, tr, &t))
+                c = t.edges_in + 2 * t.planes_in;
+            if (c == run_class && c >= 0) {
+                run.x1 = tr.x1;
+                continue;
+            }
+            if (run_class >= 0) {
+                t.edges_in = run_class & 1;
+                t.planes_in = run_class >> 1;
+                raster_part(fn, &t, run, true);
+            }
+            run_class = c;
+            run.x0 = tr.x0;
+            run.x1 = tr.x1;
+        }
+    }
 }
 
 void hgl_draw_triangle(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
@@ -637,5 +777,5 @@ void hgl_draw_triangle(const struct hgl_raster_state *st, struct hgl_framebuffer
 {
     struct hgl_prepared p;
     if (fb->color && hgl_prepare_triangle(st, v0, v1, v2, provoking, &p))
-        hgl_raster_prepared(st, fb, &p, INT_MIN, INT_MAX);
+        hgl_raster_prepared(st, fb, &p, (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
 }

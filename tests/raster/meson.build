@@ -13,4 +13,5 @@ unit_tests += [
   ['raster_adversarial', files('test_adversarial.c'), 'public', 'raster'],
   ['raster_prims', files('test_prims.c'), 'public', 'raster'],
   ['raster_parallel', files('test_parallel.c'), 'public', 'raster'],
+  ['raster_hierarchy', files('test_hierarchy.c'), 'internal', 'raster'],
 ]
