@@ -316,7 +316,7 @@ static size_t chunk_end(const struct draw_job *j, size_t c)
 }
 
 /* The tiles a prepared triangle's box meets: nx across and ny down from
- * tile `first` (the box is inside the framebuffer); nx = 0 when it draws
+ * tile `first` (the box is inside the framebuffer); all 0 when it draws
  * nothing. */
 struct tile_span {
     int first, nx, ny;
@@ -343,7 +343,7 @@ static void bin_chunk(const struct draw_job *j, size_t c)
     int lo = nt, hi = -1;
     for (size_t t = t0; t < t1; t++) {
         struct tile_span *s = &span[t - t0];
-        s->nx = 0;
+        *s = (struct tile_span){0, 0, 0};
         if (!prepare(j, t, &ctx->batch_prep[t]))
             continue;
         *s = box_tiles(&ctx->batch_prep[t], tw);
