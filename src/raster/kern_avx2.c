@@ -146,7 +146,9 @@ AVX2 static void color_avx2(const struct hgl_color_args *c, int x0, int n, const
         const __m256d E0 = _mm256_add_pd(_mm256_mul_pd(a0, px), r0);
         const __m256d E1 = _mm256_add_pd(_mm256_mul_pd(a1, px), r1);
         const __m256d E2 = _mm256_add_pd(_mm256_mul_pd(a2, px), r2);
-        const __m256d inv = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_add_pd(_mm256_add_pd(E0, E1), E2));
+        const __m256d inv = c->inv != 0.0 ? _mm256_set1_pd(c->inv)
+                                          : _mm256_div_pd(_mm256_set1_pd(1.0),
+                                                          _mm256_add_pd(_mm256_add_pd(E0, E1), E2));
         double l1[4], l2[4];
         _mm256_storeu_pd(l1, _mm256_mul_pd(E1, inv));
         _mm256_storeu_pd(l2, _mm256_mul_pd(E2, inv));

@@ -27,15 +27,20 @@ static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
     return 2;
 }
 
-static inline uint32_t hgl_ref_depth_value(const struct hgl_depth_args *d, int x)
+/* The stored value of window depth v. */
+static inline uint32_t hgl_ref_depth_of(const struct hgl_depth_args *d, double v)
 {
-    const double px = x + 0.5;
-    const double v = (d->za * px + d->rz) * d->scale + d->offset + d->toffset;
     if (!(v > 0.0))
         return 0;
     if (v >= 1.0)
         return d->max;
     return (uint32_t)(v * d->dmax + 0.5);
+}
+
+static inline uint32_t hgl_ref_depth_value(const struct hgl_depth_args *d, int x)
+{
+    const double px = x + 0.5;
+    return hgl_ref_depth_of(d, (d->za * px + d->rz) * d->scale + d->offset + d->toffset);
 }
 
 /* One pixel of the depth stage (cov[i] must be 1): true when it passes. */
@@ -66,7 +71,7 @@ static inline void hgl_ref_color(const struct hgl_color_args *c, int x, uint8_t 
     const double E0 = c->a[0] * px + c->r[0];
     const double E1 = c->a[1] * px + c->r[1];
     const double E2 = c->a[2] * px + c->r[2];
-    const double inv = 1.0 / (E0 + E1 + E2);
+    const double inv = c->inv != 0.0 ? c->inv : 1.0 / (E0 + E1 + E2);
     const double l1 = E1 * inv, l2 = E2 * inv;
     for (int k = 0; k < 4; k++)
         out[k] = hgl_ref_unorm8(c->c0[k] + l1 * c->d1[k] + l2 * c->d2[k]);

@@ -134,7 +134,9 @@ HGL_SSE2_ATTR static void color_sse2(const struct hgl_color_args *c, int x0, int
         const __m128d E0 = _mm_add_pd(_mm_mul_pd(a0, px), r0);
         const __m128d E1 = _mm_add_pd(_mm_mul_pd(a1, px), r1);
         const __m128d E2 = _mm_add_pd(_mm_mul_pd(a2, px), r2);
-        const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), _mm_add_pd(_mm_add_pd(E0, E1), E2));
+        const __m128d inv = c->inv != 0.0 ? _mm_set1_pd(c->inv)
+                                          : _mm_div_pd(_mm_set1_pd(1.0),
+                                                       _mm_add_pd(_mm_add_pd(E0, E1), E2));
         const __m128d l1 = _mm_mul_pd(E1, inv), l2 = _mm_mul_pd(E2, inv);
         for (int j = 0; j < 2; j++) {
             if (!cov[i + j])

@@ -52,6 +52,8 @@ struct hgl_depth_args {
 struct hgl_color_args {
     double a[3], r[3];
     double c0[4], d1[4], d2[4];
+    double inv; /* 1 / (E0 + E1 + E2) where that is constant (w equal at the
+                   vertices), else 0: then it is divided out per pixel */
 };
 
 /* The smallest and largest of z[0 .. n - 1] (n >= 1). */

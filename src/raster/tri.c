@@ -195,6 +195,16 @@ static inline bool narrow_span(double a, double r, double band, int *x0, int *x1
     return *x0 < *x1;
 }
 
+/* With one w at the three vertices, (px, py, 1) = sum l_i v_i / w makes
+ * E_i = |det| l_i / w (the edges carry sign(det)): the sum of the edge
+ * functions is the constant |det| / w.  Its reciprocal then, else 0. */
+static double edge_sum_inverse(const struct hgl_tri_setup *tri)
+{
+    const double w = tri->v[0][2], inv = w / fabs(tri->det);
+    return w > 0.0 && w == tri->v[1][2] && w == tri->v[2][2] && isfinite(inv) && inv > 0.0 ? inv
+                                                                                            : 0.0;
+}
+
 /* The stencil and depth tests of one fragment at pixel idx, the depth
  * from the triangle's depth plane at this pixel. */
 static inline bool stencil_and_depth(const struct tri_ctx *t, const bool depth, size_t idx,
@@ -273,7 +283,7 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
     const double vb = (d->za * pb + d->rz) * d->scale + d->offset + d->toffset;
     if (!isfinite(va) || !isfinite(vb))
         return false;
-    uint32_t za = hgl_ref_depth_value(d, x0), zb = hgl_ref_depth_value(d, x0 + n - 1);
+    const uint32_t za = hgl_ref_depth_of(d, va), zb = hgl_ref_depth_of(d, vb);
     const uint32_t zlo = za < zb ? za : zb, zhi = za < zb ? zb : za;
     uint32_t slo, shi;
     K->zrange(zrow + x0, n, &slo, &shi);
@@ -354,7 +364,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     struct hgl_depth_args da = {tri->zplane[0], 0.0, st->depth_scale, st->depth_offset,
                                 tri->depth_offset, (double)fb->depth_max, fb->depth_max,
                                 (unsigned)st->depth_func, st->depth_write};
+    /* (0: the sum is divided out per pixel; only the color and fog of the
+     * stages below read it) */
+    const double cinv = ck || (smooth && !fk) || (ops && st->fog) ? edge_sum_inverse(tri) : 0.0;
     struct hgl_color_args cc;
+    cc.inv = cinv;
     if (ck) {
         for (int k = 0; k < 3; k++)
             cc.a[k] = tri->e[k][0];
@@ -521,7 +535,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                     /* a0 + l1 (a1 - a0) + l2 (a2 - a0): a component equal at the
                      * three vertices interpolates to exactly that value (so the
                      * alpha test of a constant alpha is decided exactly). */
-                    const double inv = 1.0 / (E0 + E1 + E2);
+                    const double inv = cinv != 0.0 ? cinv : 1.0 / (E0 + E1 + E2);
                     const double l1 = E1 * inv, l2 = E2 * inv;
                     for (int k = 0; k < 4; k++) {
                         const double a0 = t->p->attr[0][k];
@@ -536,7 +550,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                                                      : tex_exact(t, px, rs, rt, rq, false),
                                      c);
                 if (ops && st->fog) {
-                    const double inv = 1.0 / (E0 + E1 + E2);
+                    const double inv = cinv != 0.0 ? cinv : 1.0 / (E0 + E1 + E2);
                     fog_fragment(t, E0 * inv, E1 * inv, E2 * inv, c);
                 }
                 if (late &&

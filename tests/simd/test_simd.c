@@ -134,6 +134,8 @@ static void check_color(const struct hgl_kernels *k)
             a.d1[ch] = next() % 10 ? urand() - a.c0[ch] : val(2.0);
             a.d2[ch] = next() % 10 ? urand() - a.c0[ch] : val(2.0);
         }
+        /* a third with the constant sum of a triangle of one w */
+        a.inv = next() % 3 ? 0.0 : 1.0 / (100.0 + urand() * 900.0);
         int x0 = (int)(next() % 500), n = 1 + (int)(next() % HGL_CHUNK);
         uint8_t cov[HGL_CHUNK], want[4 * HGL_CHUNK], got[4 * HGL_CHUNK];
         for (int i = 0; i < n; i++)
