@@ -37,6 +37,7 @@
 #include "fragment/texture.h"
 #include "raster/kernels.h"
 #include "raster/kern_ftex.h"
+#include "raster/raster.h"
 
 static const char *const names[] = {"c", "sse2", "avx2"};
 
@@ -450,8 +451,10 @@ static void test_c_bilinear_formula(void **state)
 
 /* ---- scenes --------------------------------------------------------------- */
 
-#define W 160
-#define H 120
+/* Several screen tiles across and down, the last ones cut, so that the
+ * threads' binning into 2D tiles is exercised (raster/raster.h). */
+#define W (2 * HGL_TILE_W + 61)
+#define H (7 * HGL_TILE_H + 9)
 
 static void texture(void)
 {
