@@ -109,14 +109,6 @@ void hgl_mat_frustum(double out[16], double l, double r, double b, double t, dou
     M(out, 3, 2) = -1.0;
 }
 
-void hgl_mat_transform(const double m[16], const double in[4], double out[4])
-{
-    double t[4];
-    for (int r = 0; r < 4; r++)
-        t[r] = M(m, r, 0) * in[0] + M(m, r, 1) * in[1] + M(m, r, 2) * in[2] + M(m, r, 3) * in[3];
-    memcpy(out, t, sizeof t);
-}
-
 /* The inverse by Gauss-Jordan elimination with partial pivoting, in
  * double, on the matrix with each row scaled by a power of two to a largest
  * entry in [1/2, 1) (exact, so exact inverses such as a translation's stay

@@ -27,7 +27,15 @@ void hgl_mat_ortho(double out[16], double l, double r, double b, double t, doubl
 void hgl_mat_frustum(double out[16], double l, double r, double b, double t, double n, double f);
 /* out = m^-1; returns false (out untouched) when m is singular. */
 bool hgl_mat_invert(double out[16], const double m[16]);
-/* out = m * (x, y, z, w). */
-void hgl_mat_transform(const double m[16], const double in[4], double out[4]);
+/* out = m * (x, y, z, w) (inline: it runs for every vertex; out may be in). */
+static inline void hgl_mat_transform(const double m[16], const double in[4], double out[4])
+{
+    double t[4];
+    for (int r = 0; r < 4; r++)
+        t[r] = m[0 * 4 + r] * in[0] + m[1 * 4 + r] * in[1] + m[2 * 4 + r] * in[2] +
+               m[3 * 4 + r] * in[3];
+    for (int r = 0; r < 4; r++)
+        out[r] = t[r];
+}
 
 #endif
