@@ -355,8 +355,8 @@ static void bin_chunk(const struct draw_job *j, size_t c)
         return;
     /* count each tile's triangles, then turn the counts into starts and
      * the starts into write positions */
-    uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1), *pos = ctx->bin_pos;
-    pos += c * (size_t)nt;
+    uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
+    uint32_t *pos = ctx->bin_pos + c * (size_t)nt;
     memset(pos + lo, 0, (size_t)(hi - lo + 1) * sizeof *pos);
     for (size_t k = 0; k < t1 - t0; k++)
         for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
@@ -450,7 +450,7 @@ void hgl_free_bins(struct hgl_context *ctx)
     ctx->bin_tiles = 0;
 }
 
-/* The setups, flags and tile lists of the threads' batches (for nt tiles),
+/* The setups and tile lists of the threads' batches (for nt tiles),
  * allocated once (again when the framebuffer grows); false without them. */
 static bool bins_ready(struct hgl_context *ctx, int nt)
 {

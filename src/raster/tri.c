@@ -640,6 +640,13 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
     return true;
 }
 
+/* The pixels in both a and b (empty when x0 >= x1 or y0 >= y1). */
+static inline struct hgl_rect rect_meet(struct hgl_rect a, struct hgl_rect b)
+{
+    return (struct hgl_rect){a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0,
+                             a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
+}
+
 /* The values of f[0] px + (f[1] py + f[2]) at the pixel centres of r, as
  * the pixel loop computes them, lie between the least and the greatest of
  * their values at r's four corner pixels: each rounded operation is
@@ -720,7 +727,7 @@ static inline void raster_part(raster_fn fn, struct tri_ctx *t, struct hgl_rect 
     }
     for (int y = r.y0; y < r.y1;) {
         const int end = (y / HGL_BLOCK_ROWS + 1) * HGL_BLOCK_ROWS;
-        const struct hgl_rect b = {r.x0, y, r.x1, end < r.y1 ? end : r.y1};
+        const struct hgl_rect b = rect_meet(r, (struct hgl_rect){r.x0, y, r.x1, end});
         if (classify_rect(t->tri, b, t)) {
             t->y0 = b.y0;
             t->y1 = b.y1;
@@ -734,10 +741,7 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
                          const struct hgl_prepared *p, struct hgl_rect r)
 {
     const struct hgl_rect *box = &p->tri.box;
-    r.x0 = r.x0 > box->x0 ? r.x0 : box->x0;
-    r.y0 = r.y0 > box->y0 ? r.y0 : box->y0;
-    r.x1 = r.x1 < box->x1 ? r.x1 : box->x1;
-    r.y1 = r.y1 < box->y1 ? r.y1 : box->y1;
+    r = rect_meet(r, *box);
     if (r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
     struct tri_ctx t = {st, fb, &p->tri, p, 0, 0, 0, 0, false, false, hgl_kernels()};
@@ -759,14 +763,12 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
      * alike are drawn as one part (one span per row instead of one per
      * tile: the pixels and their values are the same). */
     for (int ty = r.y0 / HGL_TILE_H * HGL_TILE_H; ty < r.y1; ty += HGL_TILE_H) {
-        const int y0 = ty > r.y0 ? ty : r.y0;
-        const int y1 = ty + HGL_TILE_H < r.y1 ? ty + HGL_TILE_H : r.y1;
-        struct hgl_rect run = {0, y0, 0, y1};
+        struct hgl_rect run = {0, 0, 0, 0};
         int run_class = -1; /* -1 none, else edges_in + 2 planes_in */
         for (int tx = r.x0 / HGL_TILE_W * HGL_TILE_W; tx < r.x1 + HGL_TILE_W; tx += HGL_TILE_W) {
             int c = -1; /* (past the end: the last run is drawn) */
-            struct hgl_rect tr = {tx > r.x0 ? tx : r.x0, y0,
-                                  tx + HGL_TILE_W < r.x1 ? tx + HGL_TILE_W : r.x1, y1};
+            const struct hgl_rect tr =
+                rect_meet(r, (struct hgl_rect){tx, ty, tx + HGL_TILE_W, ty + HGL_TILE_H});
             if (tx < r.x1 && classify_rect(&p->tri, tr, &t))
                 c = t.edges_in + 2 * t.planes_in;
             if (c == run_class && c >= 0) {
@@ -779,8 +781,7 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
                 raster_part(fn, &t, run, true);
             }
             run_class = c;
-            run.x0 = tr.x0;
-            run.x1 = tr.x1;
+            run = tr;
         }
     }
 }
