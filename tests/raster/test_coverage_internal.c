@@ -23,6 +23,7 @@
 
 #include "raster/raster.h"
 #include "rt_common.h"
+#include "rt_rvertex.h"
 
 typedef long double ld;
 
@@ -48,17 +49,6 @@ static struct hgl_raster_state make_state(int vx, int vy, int vw, int vh)
     st.depth_write = true;
     st.color_mask = 15;
     return st;
-}
-
-static void set_vertex(struct hgl_rvertex *v, double x, double y, double z, double w,
-                       const float rgba[4])
-{
-    memset(v, 0, sizeof *v);
-    v->clip[0] = (float)x;
-    v->clip[1] = (float)y;
-    v->clip[2] = (float)z;
-    v->clip[3] = (float)w;
-    memcpy(v->attr, rgba, 4 * sizeof(float));
 }
 
 /* +1 inside, -1 outside, 0 within EDGE_TOL of an edge. */
@@ -159,7 +149,7 @@ static void test_random_float_triangles(void **state)
         for (int i = 0; i < 3; i++) {
             double w = n % 3 == 0 ? 1.0 : pow(10.0, rt_range(&rng, -2, 2));
             double x = cx + rt_range(&rng, -scale, scale), y = cy + rt_range(&rng, -scale, scale);
-            set_vertex(&v[i], x * w, y * w, rt_range(&rng, -1, 1) * w, w,
+            rt_rvertex_rgba(&v[i], x * w, y * w, rt_range(&rng, -1, 1) * w, w,
                        n % 2 ? col[i] : smooth[i]);
         }
         if (n % 5 == 0) { /* sliver */
@@ -198,7 +188,7 @@ static void test_scaled_w_exact(void **state)
         for (int i = 0; i < 3; i++) {
             double w = ldexp(1.0, (int)rt_int(&rng, -20, 20));
             double X = (double)rt_int(&rng, -10, FW + 10), Y = (double)rt_int(&rng, -10, FH + 10);
-            set_vertex(&v[i], (X - st.ox) / st.sx * w, (Y - st.oy) / st.sy * w, 0, w, c);
+            rt_rvertex_rgba(&v[i], (X - st.ox) / st.sx * w, (Y - st.oy) / st.sy * w, 0, w, c);
         }
         run_one(&st, &fb, v, true, &s);
     }

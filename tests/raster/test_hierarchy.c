@@ -33,6 +33,7 @@
 
 #include "raster/raster.h"
 #include "rt_common.h"
+#include "rt_rvertex.h"
 
 typedef long double ld;
 
@@ -128,20 +129,37 @@ struct stats {
     long judged, skipped, missing, extra, outside, tile_diff, tris;
 };
 
-static void set_vertex(struct hgl_rvertex *v, double x, double y, double z, double w)
+/* A test's framebuffer, the image of each triangle drawn whole, its
+ * random numbers and its counts. */
+struct fixture {
+    struct hgl_framebuffer fb;
+    uint8_t *whole;
+    struct rt_rng rng;
+    struct stats s;
+};
+
+static void fixture_open(struct fixture *f, uint64_t seed)
 {
-    memset(v, 0, sizeof *v);
-    v->clip[0] = (float)x;
-    v->clip[1] = (float)y;
-    v->clip[2] = (float)z;
-    v->clip[3] = (float)w;
-    const float c[4] = {1, 1, 1, 1};
-    memcpy(v->attr, c, sizeof c);
+    memset(f, 0, sizeof *f);
+    hgl_fb_init(&f->fb, 0);
+    assert_true(hgl_fb_resize(&f->fb, FW, FH));
+    f->whole = malloc((size_t)FW * FH * 4);
+    assert_non_null(f->whole);
+    f->rng.s = seed;
 }
 
-static void run_one(const struct hgl_raster_state *st, struct hgl_framebuffer *fb, uint8_t *whole,
-                    const struct hgl_rvertex v[3], struct rt_rng *rng, struct stats *s)
+static void fixture_close(struct fixture *f)
 {
+    free(f->whole);
+    hgl_fb_free(&f->fb);
+}
+
+static void run_one(const struct hgl_raster_state *st, struct fixture *f,
+                    const struct hgl_rvertex v[3])
+{
+    struct hgl_framebuffer *fb = &f->fb;
+    uint8_t *whole = f->whole;
+    struct stats *s = &f->s;
     const size_t bytes = (size_t)FW * FH * 4;
     memset(fb->color, 0, bytes);
     hgl_draw_triangle(st, fb, &v[0], &v[1], &v[2], &v[0]);
@@ -152,7 +170,7 @@ static void run_one(const struct hgl_raster_state *st, struct hgl_framebuffer *f
     if (hgl_prepare_triangle(st, &v[0], &v[1], &v[2], &v[0], &p)) {
         const int tw = (FW + HGL_TILE_W - 1) / HGL_TILE_W, th = (FH + HGL_TILE_H - 1) / HGL_TILE_H;
         const int n = tw * th, step = 7; /* (n is not a multiple of 7 here) */
-        const int first = (int)rt_int(rng, 0, n - 1);
+        const int first = (int)rt_int(&f->rng, 0, n - 1);
         for (int k = 0; k < n; k++) {
             const int b = (first + k * step) % n;
             const int x0 = b % tw * HGL_TILE_W, y0 = b / tw * HGL_TILE_H;
@@ -194,43 +212,37 @@ enum kind { IN_FRONT, BEHIND_EYE, DEPTH_PLANES, USER_PLANES };
 
 static void run_kind(enum kind kind, int count, uint64_t seed, const char *what)
 {
-    struct hgl_framebuffer fb;
-    hgl_fb_init(&fb, 0);
-    assert_true(hgl_fb_resize(&fb, FW, FH));
-    uint8_t *whole = malloc((size_t)FW * FH * 4);
-    assert_non_null(whole);
-    struct rt_rng rng = {seed};
-    struct stats s;
-    memset(&s, 0, sizeof s);
+    struct fixture f;
+    fixture_open(&f, seed);
+    struct rt_rng *rng = &f.rng;
     for (int n = 0; n < count; n++) {
-        struct hgl_raster_state st = make_state(&rng, n % 3 == 2);
+        struct hgl_raster_state st = make_state(rng, n % 3 == 2);
         struct hgl_rvertex v[3];
         /* large: each vertex anywhere in twice the view, so the triangle
          * covers many tiles wholly and cuts many */
         for (int i = 0; i < 3; i++) {
-            double w = n % 2 ? pow(10.0, rt_range(&rng, -1, 1)) : 1.0;
-            double z = rt_range(&rng, -0.9, 0.9);
+            double w = n % 2 ? pow(10.0, rt_range(rng, -1, 1)) : 1.0;
+            double z = rt_range(rng, -0.9, 0.9);
             if (kind == BEHIND_EYE && i < 1 + n % 2)
-                w = -pow(10.0, rt_range(&rng, -1, 1));
+                w = -pow(10.0, rt_range(rng, -1, 1));
             if (kind == DEPTH_PLANES && i == n % 3)
-                z = n % 2 ? rt_range(&rng, -4, -1.05) : rt_range(&rng, 1.05, 4);
-            set_vertex(&v[i], rt_range(&rng, -2, 2) * w, rt_range(&rng, -2, 2) * w, z * w, w);
+                z = n % 2 ? rt_range(rng, -4, -1.05) : rt_range(rng, 1.05, 4);
+            rt_rvertex(&v[i], rt_range(rng, -2, 2) * w, rt_range(rng, -2, 2) * w, z * w, w);
         }
         if (kind == USER_PLANES) {
             st.nclip = 1 + n % 2;
             for (int k = 0; k < st.nclip; k++) {
-                const double a = rt_range(&rng, 0, 6.283185307179586);
+                const double a = rt_range(rng, 0, 6.283185307179586);
                 st.clip_plane[k][0] = cos(a);
                 st.clip_plane[k][1] = sin(a);
-                st.clip_plane[k][2] = rt_range(&rng, -0.3, 0.3);
-                st.clip_plane[k][3] = rt_range(&rng, -0.5, 0.5);
+                st.clip_plane[k][2] = rt_range(rng, -0.3, 0.3);
+                st.clip_plane[k][3] = rt_range(rng, -0.5, 0.5);
             }
         }
-        run_one(&st, &fb, whole, v, &rng, &s);
+        run_one(&st, &f, v);
     }
-    free(whole);
-    hgl_fb_free(&fb);
-    check(&s, what);
+    fixture_close(&f);
+    check(&f.s, what);
 }
 
 static void test_in_front(void **state)
@@ -258,27 +270,21 @@ static void test_user_planes(void **state)
 }
 
 /* A triangle much larger than the framebuffer, all of whose tiles lie
- * inside it, and one whose edges run exactly along tile boundaries (pixel
- * centres are never on them): every tile is accepted or rejected whole. */
+ * inside it, and a rectangle whose sides run along tile boundaries (pixel
+ * centres are never on them), as two triangles. */
 static void test_whole_tiles(void **state)
 {
     (void)state;
-    struct hgl_framebuffer fb;
-    hgl_fb_init(&fb, 0);
-    assert_true(hgl_fb_resize(&fb, FW, FH));
-    uint8_t *whole = malloc((size_t)FW * FH * 4);
-    assert_non_null(whole);
-    struct rt_rng rng = {0x7e57005};
-    struct stats s;
-    memset(&s, 0, sizeof s);
-    struct hgl_raster_state st = make_state(&rng, false);
+    struct fixture f;
+    fixture_open(&f, 0x7e57005);
+    struct hgl_raster_state st = make_state(&f.rng, false);
     struct hgl_rvertex v[3];
-    set_vertex(&v[0], -5, -5, 0, 1);
-    set_vertex(&v[1], 15, -5, 0, 1);
-    set_vertex(&v[2], -5, 15, 0, 1);
-    run_one(&st, &fb, whole, v, &rng, &s);
+    rt_rvertex(&v[0], -5, -5, 0, 1);
+    rt_rvertex(&v[1], 15, -5, 0, 1);
+    rt_rvertex(&v[2], -5, 15, 0, 1);
+    run_one(&st, &f, v);
     for (size_t i = 0; i < (size_t)FW * FH; i++)
-        assert_int_equal(whole[4 * i + 3], 255); /* every pixel */
+        assert_int_equal(f.whole[4 * i + 3], 255); /* every pixel */
     /* the rectangle [HGL_TILE_W, 2 HGL_TILE_W) x [HGL_TILE_H, FH), as two
      * triangles in window coordinates, edges on tile boundaries */
     const double X0 = HGL_TILE_W, X1 = 2 * HGL_TILE_W, Y0 = HGL_TILE_H, Y1 = FH;
@@ -288,13 +294,14 @@ static void test_whole_tiles(void **state)
         cx[i] = (px[i] - st.ox) / st.sx;
         cy[i] = (py[i] - st.oy) / st.sy;
     }
-    set_vertex(&v[0], cx[0], cy[0], 0, 1);
-    set_vertex(&v[1], cx[1], cy[1], 0, 1);
-    set_vertex(&v[2], cx[2], cy[2], 0, 1);
-    run_one(&st, &fb, whole, v, &rng, &s);
-    check(&s, "whole tiles");
-    free(whole);
-    hgl_fb_free(&fb);
+    for (int half = 0; half < 2; half++) {
+        const int k[3] = {0, half ? 2 : 1, half ? 3 : 2};
+        for (int i = 0; i < 3; i++)
+            rt_rvertex(&v[i], cx[k[i]], cy[k[i]], 0, 1);
+        run_one(&st, &f, v);
+    }
+    fixture_close(&f);
+    check(&f.s, "whole tiles");
 }
 
 int main(void)

@@ -29,6 +29,7 @@
 
 #include "raster/raster.h"
 #include "rt_common.h"
+#include "rt_rvertex.h"
 
 #define FW 64
 #define FH 64
@@ -55,17 +56,6 @@ static struct hgl_raster_state make_state(int vx, int vy, int vw, int vh)
     st.depth_write = true;
     st.color_mask = 15;
     return st;
-}
-
-static void set_vertex(struct hgl_rvertex *v, double x, double y, double z, double w)
-{
-    memset(v, 0, sizeof *v);
-    v->clip[0] = (float)x;
-    v->clip[1] = (float)y;
-    v->clip[2] = (float)z;
-    v->clip[3] = (float)w;
-    for (int k = 0; k < 4; k++)
-        v->attr[k] = 1.0f;
 }
 
 /* The test's own fold, in long double. */
@@ -118,7 +108,7 @@ static void random_tri(struct rt_rng *rng, int kind, struct hgl_rvertex v[3])
                 y = rt_range(rng, -1.5, 1.5) * w;
                 z = rt_range(rng, -1, 1) * w;
             }
-            set_vertex(&v[i], x, y, z, w);
+            rt_rvertex(&v[i], x, y, z, w);
             npos += v[i].clip[3] > 0;
         }
         if (kind != 1 || (npos > 0 && npos < 3))
@@ -259,7 +249,7 @@ static void test_facing(void **state)
         struct hgl_rvertex v[3];
         for (int i = 0; i < 3; i++) {
             double w = pow(10.0, rt_range(&rng, -3, 3));
-            set_vertex(&v[i], (p[i][0] - st.ox) / st.sx * w, (p[i][1] - st.oy) / st.sy * w,
+            rt_rvertex(&v[i], (p[i][0] - st.ox) / st.sx * w, (p[i][1] - st.oy) / st.sy * w,
                        0, w);
         }
         struct hgl_tri_setup tri;
@@ -434,7 +424,7 @@ static void test_shared_edge_negation(void **state)
         for (int i = 0; i < 4; i++) {
             /* w = powers of two keep the window position exact in float. */
             double w = iter % 2 ? 1.0 : ldexp(1.0, (int)rt_int(&rng, -4, 4));
-            set_vertex(&v[i], (P[i][0] - st.ox) / st.sx * w, (P[i][1] - st.oy) / st.sy * w, 0,
+            rt_rvertex(&v[i], (P[i][0] - st.ox) / st.sx * w, (P[i][1] - st.oy) / st.sy * w, 0,
                        w);
         }
         struct hgl_tri_setup t1, t2;
@@ -746,9 +736,9 @@ static void test_blinn_all_behind(void **state)
     }
     /* The same through setup: a screen-covering triangle negated (all w < 0). */
     struct hgl_rvertex v[3];
-    set_vertex(&v[0], 10, 10, 0, -1);
-    set_vertex(&v[1], -30, 10, 0, -1);
-    set_vertex(&v[2], 10, -30, 0, -1);
+    rt_rvertex(&v[0], 10, 10, 0, -1);
+    rt_rvertex(&v[1], -30, 10, 0, -1);
+    rt_rvertex(&v[2], 10, -30, 0, -1);
     struct hgl_tri_setup tri;
     bad += hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri);
     bad += hgl_setup_triangle(&st, &v[0], &v[2], &v[1], &tri);
@@ -784,13 +774,13 @@ static void test_blinn_point_at_infinity(void **state)
     /* Two vertices at infinity along opposite directions. */
     struct hgl_raster_state st = make_state(0, 0, FW, FH);
     struct hgl_rvertex v[3];
-    set_vertex(&v[0], 0, 1, 0, 0);
-    set_vertex(&v[1], 0, -1, 0, 0);
-    set_vertex(&v[2], 0.25, 0, 0, 1);
+    rt_rvertex(&v[0], 0, 1, 0, 0);
+    rt_rvertex(&v[1], 0, -1, 0, 0);
+    rt_rvertex(&v[2], 0.25, 0, 0, 1);
     covered += check_box(&st, v, &bad, "two at infinity", 0) > 0;
-    set_vertex(&v[0], 1, 0, 0, 0);
-    set_vertex(&v[1], 0, 1, 0, 0);
-    set_vertex(&v[2], 0, 0, 0, 1);
+    rt_rvertex(&v[0], 1, 0, 0, 0);
+    rt_rvertex(&v[1], 0, 1, 0, 0);
+    rt_rvertex(&v[2], 0, 0, 0, 1);
     covered += check_box(&st, v, &bad, "quadrant", 0) > 0;
     hgl_draw_triangle(&st, &fb, &v[0], &v[1], &v[2], &v[2]);
     hgl_fb_free(&fb);
@@ -809,22 +799,22 @@ static void test_degenerate_nonfinite(void **state)
     struct hgl_rvertex v[3];
     struct hgl_tri_setup tri;
     /* Collinear in clip space (exact det 0): three points on a line. */
-    set_vertex(&v[0], -0.5, -0.5, 0, 1);
-    set_vertex(&v[1], 0, 0, 0, 1);
-    set_vertex(&v[2], 0.5, 0.5, 0, 1);
+    rt_rvertex(&v[0], -0.5, -0.5, 0, 1);
+    rt_rvertex(&v[1], 0, 0, 0, 1);
+    rt_rvertex(&v[2], 0.5, 0.5, 0, 1);
     assert_false(hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri));
     /* Collinear after projection: v2 = 2 * v1 (same window point). */
-    set_vertex(&v[0], -0.5, 0.25, 0, 1);
-    set_vertex(&v[1], 0.25, 0.5, 0, 1);
-    set_vertex(&v[2], 0.5, 1, 0, 2);
+    rt_rvertex(&v[0], -0.5, 0.25, 0, 1);
+    rt_rvertex(&v[1], 0.25, 0.5, 0, 1);
+    rt_rvertex(&v[2], 0.5, 1, 0, 2);
     assert_false(hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri));
     /* Repeated vertex. */
-    set_vertex(&v[2], -0.5, 0.25, 0, 1);
+    rt_rvertex(&v[2], -0.5, 0.25, 0, 1);
     assert_false(hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri));
     /* All three identical, all zero. */
-    set_vertex(&v[0], 0, 0, 0, 0);
-    set_vertex(&v[1], 0, 0, 0, 0);
-    set_vertex(&v[2], 0, 0, 0, 0);
+    rt_rvertex(&v[0], 0, 0, 0, 0);
+    rt_rvertex(&v[1], 0, 0, 0, 0);
+    rt_rvertex(&v[2], 0, 0, 0, 0);
     assert_false(hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri));
 
     const float bads[3] = {NAN, INFINITY, -INFINITY};
@@ -832,9 +822,9 @@ static void test_degenerate_nonfinite(void **state)
     for (int b = 0; b < 3; b++)
         for (int i = 0; i < 3; i++)
             for (int k = 0; k < 4; k++) {
-                set_vertex(&v[0], -0.5, -0.5, 0, 1);
-                set_vertex(&v[1], 0.5, -0.5, 0, 1);
-                set_vertex(&v[2], 0, 0.5, 0, 1);
+                rt_rvertex(&v[0], -0.5, -0.5, 0, 1);
+                rt_rvertex(&v[1], 0.5, -0.5, 0, 1);
+                rt_rvertex(&v[2], 0, 0.5, 0, 1);
                 assert_true(hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri));
                 v[i].clip[k] = bads[b];
                 if (hgl_setup_triangle(&st, &v[0], &v[1], &v[2], &tri)) {
