@@ -30,12 +30,15 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim);
 void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                       size_t nv, const uint32_t *remap, size_t n);
 
-/* hgl_draw_indexed of vertices made on demand: vertex k (0 <= k < nv) is
- * what fn(arg, k, out) gives, called once for each k, from any of the
- * context's threads at once (so fn must only read the context), just
- * before the vertex is transformed: no buffer of the vertices in between.
- * remap NULL: the n vertices are used in order (nv == n). */
-typedef void (*hgl_vertex_fn)(void *arg, size_t k, struct hgl_vertex *out);
+/* hgl_draw_indexed of vertices made on demand: vertices lo .. hi - 1 (0 <=
+ * lo < hi <= nv, at most HGL_SOURCE_RUN of them) are what fn(arg, lo, hi,
+ * out) leaves in out[0 .. hi - lo - 1], called once for each vertex, from
+ * any of the context's threads at once (so fn must only read the context),
+ * just before they are transformed: only a short run of vertices, still in
+ * the cache, in between.  remap NULL: the n vertices are used in order (nv
+ * == n). */
+#define HGL_SOURCE_RUN 32
+typedef void (*hgl_vertex_fn)(void *arg, size_t lo, size_t hi, struct hgl_vertex *out);
 void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn, void *arg,
                       size_t nv, const uint32_t *remap, size_t n);
 

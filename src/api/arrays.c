@@ -578,12 +578,97 @@ struct element_source {
     struct strides st;
 };
 
-static void element_vertex(void *arg, size_t k, struct hgl_vertex *out)
+/* A run of elements, attribute by attribute: gather_element's values for
+ * elements idx[0 .. n-1] into out[0 .. n-1], with the checks of each
+ * array's type and size made once for the run, and the common float
+ * layouts copied without the per-component loops. */
+static void positions_run(const struct hgl_array *a, size_t stride, const size_t *idx, size_t n,
+                          struct hgl_vertex *out)
+{
+    if (a->type == GL_FLOAT && a->size == 3) {
+        for (size_t k = 0; k < n; k++) {
+            float f[3];
+            memcpy(f, element_at(a, stride, idx[k]), sizeof f);
+            double *o = out[k].obj;
+            o[0] = f[0];
+            o[1] = f[1];
+            o[2] = f[2];
+            o[3] = 1.0;
+        }
+        return;
+    }
+    for (size_t k = 0; k < n; k++)
+        position_at(a, element_at(a, stride, idx[k]), out[k].obj);
+}
+
+static void colors_run(const struct hgl_context *ctx, size_t stride, const size_t *idx, size_t n,
+                       struct hgl_vertex *out)
+{
+    const struct hgl_array *a = &ctx->color_array;
+    if (!a->enabled) {
+        for (size_t k = 0; k < n; k++)
+            memcpy(out[k].color, ctx->current_color, sizeof out[k].color);
+    } else if (a->type == GL_FLOAT && a->size == 3) {
+        for (size_t k = 0; k < n; k++) {
+            memcpy(out[k].color, element_at(a, stride, idx[k]), 3 * sizeof out[k].color[0]);
+            out[k].color[3] = 1.0f;
+        }
+    } else if (a->type == GL_FLOAT && a->size == 4) {
+        for (size_t k = 0; k < n; k++)
+            memcpy(out[k].color, element_at(a, stride, idx[k]), sizeof out[k].color);
+    } else {
+        for (size_t k = 0; k < n; k++)
+            color_at(a, element_at(a, stride, idx[k]), out[k].color);
+    }
+    for (size_t k = 0; k < n; k++) /* hgl_finish_vertex, unlit */
+        memcpy(out[k].back_color, out[k].color, sizeof out[k].back_color);
+}
+
+static void texcoords_run(const struct hgl_context *ctx, size_t stride, const size_t *idx,
+                          size_t n, struct hgl_vertex *out)
+{
+    const struct hgl_array *a = &ctx->texcoord_array;
+    if (!a->enabled) {
+        for (size_t k = 0; k < n; k++)
+            memcpy(out[k].texcoord, ctx->current_texcoord, sizeof out[k].texcoord);
+    } else if (a->type == GL_FLOAT && a->size == 2) {
+        for (size_t k = 0; k < n; k++) {
+            float *t = out[k].texcoord;
+            memcpy(t, element_at(a, stride, idx[k]), 2 * sizeof *t);
+            t[2] = 0.0f;
+            t[3] = 1.0f;
+        }
+    } else {
+        for (size_t k = 0; k < n; k++)
+            texcoord_at(a, element_at(a, stride, idx[k]), out[k].texcoord);
+    }
+}
+
+static void element_vertices(void *arg, size_t lo, size_t hi, struct hgl_vertex *out)
 {
     const struct element_source *e = arg;
-    const size_t i = e->elem ? e->elem[k] : draw_element(e->indices, e->itype, e->first, k);
-    gather_element(e->ctx, &e->st, i, out);
-    memcpy(out->back_color, out->color, sizeof out->back_color); /* hgl_finish_vertex, unlit */
+    const struct hgl_context *ctx = e->ctx;
+    const size_t n = hi - lo;
+    size_t idx[HGL_SOURCE_RUN];
+    for (size_t k = 0; k < n; k++)
+        idx[k] = e->elem ? e->elem[lo + k] : draw_element(e->indices, e->itype, e->first, lo + k);
+    positions_run(&ctx->vertex_array, e->st.pos, idx, n, out);
+    colors_run(ctx, e->st.color, idx, n, out);
+    texcoords_run(ctx, e->st.tex, idx, n, out);
+    /* The normal only where the vertex stage reads it: for a sphere map.
+     * The edge flag is for outlines, and these vertices are only filled
+     * (can_source); it is set all the same. */
+    bool sphere = false;
+    for (int c = 0; c < 4; c++)
+        sphere |= ctx->texgen[c].enabled && ctx->texgen[c].mode == GL_SPHERE_MAP;
+    const struct hgl_array *na = &ctx->normal_array;
+    for (size_t k = 0; k < n; k++) {
+        if (sphere && na->enabled)
+            normal_at(na, element_at(na, e->st.normal, idx[k]), out[k].normal);
+        else if (sphere)
+            memcpy(out[k].normal, ctx->current_normal, sizeof out[k].normal);
+        out[k].edge_flag = true;
+    }
 }
 
 /* Can a draw of prim make its vertices on demand? */
@@ -625,7 +710,7 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
     if (can_source(ctx, prim)) {
         struct element_source src = {ctx, NULL, 0, 0, elem, st};
         leave_current(ctx, count, indices, itype, 0, true);
-        hgl_draw_sourced(ctx, prim, element_vertex, &src, nv, remap, count);
+        hgl_draw_sourced(ctx, prim, element_vertices, &src, nv, remap, count);
         return true;
     }
     for (size_t k = 0; k < nv; k++) {
@@ -710,7 +795,7 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         const size_t f = indices ? 0 : first + k;
         if (source) {
             struct element_source src = {ctx, ix, itype, f, NULL, st};
-            hgl_draw_sourced(ctx, prim, element_vertex, &src, m, NULL, m);
+            hgl_draw_sourced(ctx, prim, element_vertices, &src, m, NULL, m);
         } else {
             struct gather_job job = {ctx, m, f, ix, itype, slot, st};
             hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);

@@ -268,7 +268,7 @@ struct draw_job {
     const struct hgl_raster_state *st;
     const struct hgl_vertex_state *vs;
     const struct hgl_vertex *v;   /* transform: n input vertices */
-    hgl_vertex_fn src;            /* or, with no v, vertex k made by src(src_arg, k) */
+    hgl_vertex_fn src;            /* or, with no v, vertices made by src(src_arg, lo, hi, out) */
     void *src_arg;
     size_t n;
     size_t ntris;                 /* the batch */
@@ -287,13 +287,18 @@ static void transform_job(void *arg, int index, int count)
     const struct draw_job *j = arg;
     size_t lo, hi;
     hgl_pool_range(j->n, index, count, &lo, &hi);
-    struct hgl_vertex made;
-    for (size_t i = lo; i < hi; i++) {
-        if (j->src)
-            j->src(j->src_arg, i, &made);
-        const struct hgl_vertex *v = j->src ? &made : &j->v[i];
-        struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
-        hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
+    struct hgl_vertex made[HGL_SOURCE_RUN];
+    for (size_t i = lo; i < hi;) {
+        const size_t end = !j->src || hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN;
+        const struct hgl_vertex *v = j->v + i;
+        if (j->src) {
+            j->src(j->src_arg, i, end, made);
+            v = made;
+        }
+        for (; i < end; i++, v++) {
+            struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
+            hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
+        }
     }
 }
 

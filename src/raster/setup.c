@@ -72,14 +72,36 @@ static bool blinn_axis(const double v[3][3], const double iw[3], int k, double b
  * |P/w| 2^-52, so a margin of 1e-12 |value| + 1e-9 pixels
  * keeps every centre the exact triangle may hold.  (A triangle smaller than
  * a pixel between centres gets an empty span: nothing to draw.) */
+/* ceil v and floor v clamped to [lo, hi] (NaN: lo), without the C
+ * library's ceil and floor (calls, before SSE4.1): outside the range the
+ * bound, inside it v truncated to an int and moved by one where that
+ * truncation went the wrong way. */
+static inline int ceil_within(double v, int lo, int hi)
+{
+    if (!(v > lo))
+        return lo;
+    if (v >= hi)
+        return hi;
+    const int i = (int)v;
+    return i + (i < v);
+}
+
+static inline int floor_within(double v, int lo, int hi)
+{
+    if (!(v >= lo))
+        return lo;
+    if (v >= hi)
+        return hi;
+    const int i = (int)v;
+    return i - (i > v);
+}
+
 static void pixel_span(double lo, double hi, int cmin, int cmax, int *p0, int *p1)
 {
     const double tl = 1e-12 * fabs(lo) + 1e-9, th = 1e-12 * fabs(hi) + 1e-9;
-    double a = ceil(lo - 0.5 - tl), b = floor(hi - 0.5 + th) + 1.0;
-    a = a < cmin ? cmin : (a > cmax ? cmax : a);
-    b = b < cmin ? cmin : (b > cmax ? cmax : b);
-    *p0 = (int)a;
-    *p1 = (int)b;
+    /* ceil(lo - 0.5 - tl) and floor(hi - 0.5 + th) + 1, clamped to [cmin, cmax] */
+    *p0 = ceil_within(lo - 0.5 - tl, cmin, cmax);
+    *p1 = floor_within(hi - 0.5 + th, cmin - 1, cmax - 1) + 1;
 }
 
 /* What both axes of Blinn's box start from: false when nothing can be

@@ -9,11 +9,17 @@
 #include "math/convert.h"
 #include "math/matrix.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#if !defined(__SSE2__)
 static float clamp01(float c)
 {
     c = c > 0.0f ? c : 0.0f; /* NaN -> 0 (the forms of maxss and minss) */
     return c < 1.0f ? c : 1.0f;
 }
+#endif
 
 /* The sphere map coordinates of spec 2.10.4 from eye position and normal:
  * r = u - 2 n (n . u), m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2), s = rx/m + 1/2,
@@ -42,6 +48,14 @@ static void sphere_map(const double eye[4], const double n[3], double *s, double
  * product then). */
 static bool identity_texcoords(const float tc[4], float out[4])
 {
+#if defined(__SSE2__)
+    /* the same tests four lanes at once: t - t is 0 for each finite t */
+    const __m128 t = _mm_loadu_ps(tc), zero = _mm_setzero_ps();
+    if (_mm_movemask_ps(_mm_cmpneq_ps(_mm_sub_ps(t, t), zero)))
+        return false;
+    _mm_storeu_ps(out, _mm_movemask_ps(t) == 15 ? t : _mm_add_ps(t, zero));
+    return true;
+#else
     if (!hgl_finite4f(tc))
         return false;
     /* all four signs set: each coordinate as it is (a zero is -0); else
@@ -53,18 +67,62 @@ static bool identity_texcoords(const float tc[4], float out[4])
     for (int k = 0; k < 4; k++)
         out[k] = tc[k] + 0.0f;
     return true;
+#endif
 }
 
-void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_vertex_in *in,
-                          struct hgl_rvertex *out)
+/* The clip coordinates m * obj, rounded by hgl_to_float, and the color and
+ * back color clamped to [0, 1] (clamp01).  With SSE2 (every x86-64) two
+ * rows at a time: each row is the same ((m0 x + m1 y) + m2 z) + m3 w of
+ * hgl_mat_transform, the conversion the same correctly rounded one, and
+ * maxps / minps are clamp01's comparisons, so the results are the same bit
+ * for bit (tests/raster/test_matrix.c).  A coordinate beyond the float
+ * range, which the conversion would round to FLT_MAX rather than to
+ * infinity, goes through hgl_to_float. */
+static inline void clip_and_colors(const double m[16], const struct hgl_vertex_in *in,
+                                   struct hgl_rvertex *out)
 {
+#if defined(__SSE2__)
+    const double *o = in->obj;
+    const __m128d x = _mm_set1_pd(o[0]), y = _mm_set1_pd(o[1]), z = _mm_set1_pd(o[2]),
+                  w = _mm_set1_pd(o[3]);
+    const __m128d lo = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(m + 0), x), _mm_mul_pd(_mm_loadu_pd(m + 4), y)),
+                   _mm_mul_pd(_mm_loadu_pd(m + 8), z)),
+        _mm_mul_pd(_mm_loadu_pd(m + 12), w));
+    const __m128d hi = _mm_add_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(m + 2), x), _mm_mul_pd(_mm_loadu_pd(m + 6), y)),
+                   _mm_mul_pd(_mm_loadu_pd(m + 10), z)),
+        _mm_mul_pd(_mm_loadu_pd(m + 14), w));
+    const __m128d fmax = _mm_set1_pd(FLT_MAX), sign = _mm_set1_pd(-0.0);
+    const __m128d big = _mm_or_pd(_mm_cmpgt_pd(_mm_andnot_pd(sign, lo), fmax),
+                                  _mm_cmpgt_pd(_mm_andnot_pd(sign, hi), fmax));
+    if (_mm_movemask_pd(big)) {
+        double c[4];
+        _mm_storeu_pd(c, lo);
+        _mm_storeu_pd(c + 2, hi);
+        for (int k = 0; k < 4; k++)
+            out->clip[k] = hgl_to_float(c[k]);
+    } else {
+        _mm_storeu_ps(out->clip, _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
+    }
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    _mm_storeu_ps(out->attr, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in->color), zero), one));
+    _mm_storeu_ps(out->attr + 8, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in->back_color), zero), one));
+#else
     double clip[4];
-    hgl_mat_transform(vs->mvp, in->obj, clip);
+    hgl_mat_transform(m, in->obj, clip);
     for (int k = 0; k < 4; k++) {
         out->clip[k] = hgl_to_float(clip[k]);
         out->attr[k] = clamp01(in->color[k]);
         out->attr[8 + k] = clamp01(in->back_color[k]);
     }
+#endif
+}
+
+void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_vertex_in *in,
+                          struct hgl_rvertex *out)
+{
+    clip_and_colors(vs->mvp, in, out);
     if (vs->eye_position) {
         double e[4];
         hgl_mat_transform(vs->modelview, in->obj, e);

@@ -15,6 +15,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -715,6 +716,84 @@ static void test_texture_identity_shortcut(void **state)
     assert_int_equal(tried, 60000);
 }
 
+/* Bits of a float, with every NaN the same (a NaN's payload is not a
+ * value). */
+static uint32_t float_bits(float f)
+{
+    uint32_t b;
+    memcpy(&b, &f, 4);
+    return f != f ? 0x7fc00000u : b;
+}
+
+/* hgl_transform_vertex's clip coordinates and clamped colors, bit for bit
+ * what the scalar definition gives: each row ((m0 x + m1 y) + m2 z) + m3 w
+ * in double, rounded to float with everything beyond the float range
+ * (FLT_MAX included, up to its rounding) infinite; each color component
+ * c > 0 ? c : 0, then below 1 or 1.  Matrices and positions mix ordinary
+ * values with zeros of either sign, subnormals, values whose products
+ * leave the float range (and some just past FLT_MAX, which a plain
+ * conversion would round back to FLT_MAX), infinities and NaN. */
+static void test_transform_clip_colors(void **state)
+{
+    (void)state;
+    static const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 3.0e38, -3.0e38,
+                                     3.4028235e38, -3.4028235e38,
+                                     1e-310, 1e300, INFINITY, -INFINITY, NAN};
+    static const float cspecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.25f, 1.5f, 1e-40f,
+                                     1.0000001f, 0.99999994f, INFINITY, -INFINITY, NAN};
+    const int ns = (int)(sizeof special / sizeof special[0]);
+    const int nc = (int)(sizeof cspecial / sizeof cspecial[0]);
+    unsigned seed = 0xc11bu;
+#define NEXT() (seed = seed * 1664525u + 1013904223u, seed >> 8)
+    struct hgl_vertex_state vs;
+    memset(&vs, 0, sizeof vs);
+    int checked = 0;
+    for (int it = 0; it < 40000; it++) {
+        for (int i = 0; i < 16; i++) {
+            const unsigned r = NEXT();
+            vs.mvp[i] = r % 4 ? ((double)(r % 2001) - 1000.0) / 7.0 : special[(r >> 2) % (unsigned)ns];
+        }
+        double obj[4];
+        float color[4], back[4];
+        for (int k = 0; k < 4; k++) {
+            const unsigned r = NEXT(), q = NEXT();
+            obj[k] = r % 3 ? ((double)(r % 100001) - 50000.0) / 3.0 : special[(r >> 2) % (unsigned)ns];
+            color[k] = q % 2 ? (float)(q % 1000) / 500.0f - 0.5f : cspecial[(q >> 1) % (unsigned)nc];
+            back[k] = cspecial[(q >> 5) % (unsigned)nc];
+        }
+        if (it % 5 == 0)
+            obj[3] = 1.0;
+        const float tc[4] = {0, 0, 0, 1}, normal[3] = {0, 0, 1};
+        struct hgl_vertex_in in = {obj, color, tc, normal, back};
+        struct hgl_rvertex out;
+        memset(&out, 0, sizeof out);
+        hgl_transform_vertex(&vs, &in, &out);
+        for (int r = 0; r < 4; r++) {
+            const double *m = vs.mvp;
+            double d = m[r] * obj[0];
+            d = d + m[4 + r] * obj[1];
+            d = d + m[8 + r] * obj[2];
+            d = d + m[12 + r] * obj[3];
+            const float want = d > FLT_MAX ? INFINITY : d < -FLT_MAX ? -INFINITY : (float)d;
+            if (float_bits(out.clip[r]) != float_bits(want))
+                fail_msg("iteration %d: clip[%d] is %.9g, the definition gives %.9g (%.17g)", it, r,
+                         (double)out.clip[r], (double)want, d);
+            for (int b = 0; b < 2; b++) {
+                float c = (b ? back : color)[r];
+                c = c > 0.0f ? c : 0.0f;
+                c = c < 1.0f ? c : 1.0f;
+                const float got = out.attr[(b ? 8 : 0) + r];
+                if (float_bits(got) != float_bits(c))
+                    fail_msg("iteration %d: %s color %d is %.9g, clamped %.9g", it, b ? "back" : "front",
+                             r, (double)got, (double)c);
+            }
+            checked++;
+        }
+    }
+#undef NEXT
+    assert_int_equal(checked, 4 * 40000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -728,6 +807,7 @@ int main(void)
         cmocka_unit_test(test_ortho_frustum),
         cmocka_unit_test(test_transform),
         cmocka_unit_test(test_texture_identity_shortcut),
+        cmocka_unit_test(test_transform_clip_colors),
         cmocka_unit_test(test_invert_known),
         cmocka_unit_test(test_invert_random),
         cmocka_unit_test(test_invert_singular),

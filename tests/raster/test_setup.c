@@ -651,6 +651,22 @@ static void test_blinn_box_tight(void **state)
         }
         if (box.x0 > c0[0] || box.x1 < c1[0] || box.y0 > c0[1] || box.y1 < c1[1])
             bad++; /* a centre of the bounding box left out */
+        /* exactly the centres within raster.h's margins of 1e-12 |value| +
+         * 1e-9, found with the C library's ceil and floor */
+        int m0[2], m1[2];
+        const int cmin[2] = {st.clip.x0, st.clip.y0}, cmax[2] = {st.clip.x1, st.clip.y1};
+        for (int k = 0; k < 2; k++) {
+            double a = ceil(lo[k] - 0.5 - (1e-12 * fabs(lo[k]) + 1e-9));
+            double b = floor(hi[k] - 0.5 + (1e-12 * fabs(hi[k]) + 1e-9)) + 1.0;
+            m0[k] = (int)(a < cmin[k] ? cmin[k] : a > cmax[k] ? cmax[k] : a);
+            m1[k] = (int)(b < cmin[k] ? cmin[k] : b > cmax[k] ? cmax[k] : b);
+        }
+        if (box.x0 != m0[0] || box.x1 != m1[0] || box.y0 != m0[1] || box.y1 != m1[1]) {
+            if (bad < 5)
+                print_error("box [%d,%d)x[%d,%d), the margins give [%d,%d)x[%d,%d)\n", box.x0,
+                            box.x1, box.y0, box.y1, m0[0], m1[0], m0[1], m1[1]);
+            bad++;
+        }
         if (box.x0 < floor(lo[0]) - 1 || box.x1 > ceil(hi[0]) + 1 || box.y0 < floor(lo[1]) - 1 ||
             box.y1 > ceil(hi[1]) + 1) {
             if (bad < 5)
