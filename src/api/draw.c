@@ -98,6 +98,11 @@ void hgl_derive_raster_state(struct hgl_context *ctx, struct hgl_raster_state *s
     st->depth_test = ctx->depth_test && ctx->fb.depth != NULL;
     st->depth_write = ctx->depth_mask != GL_FALSE;
     st->depth_func = depth_func_from_gl(ctx->depth_func);
+    /* A draw whose depth test can raise a depth value (GREATER, NOTEQUAL,
+     * GEQUAL, ALWAYS) leaves the tiles' bounds at the largest value
+     * (fb/framebuffer.h, zmax): every draw derives its state here first. */
+    if (st->depth_test && st->depth_write && st->depth_func >= HGL_DEPTH_GREATER)
+        hgl_fb_hiz_reset(&ctx->fb);
     st->color_mask = (ctx->color_mask[0] ? 1u : 0u) | (ctx->color_mask[1] ? 2u : 0u) |
                      (ctx->color_mask[2] ? 4u : 0u) | (ctx->color_mask[3] ? 8u : 0u);
     if (ctx->fb.no_alpha)

@@ -253,6 +253,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, G
     *height = c->gl.fb.height;
     *bytesPerValue = (GLint)sizeof(uint32_t);
     *buffer = c->gl.fb.depth;
+    c->gl.fb.hiz_off = true; /* (the application may now write it behind the tiles' bounds) */
     return GL_TRUE;
 }
 

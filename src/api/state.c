@@ -210,6 +210,8 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         hgl_pool_run(hgl_pool_get(&ctx->pool, &ctx->pool_threads), clear_job, &j);
     else
         clear_rows(&j, r);
+    if (j.depth)
+        hgl_fb_hiz_cleared(&ctx->fb, r, j.z);
     if (mask & GL_ACCUM_BUFFER_BIT) /* nothing without one, as for any buffer */
         hgl_clear_accum(ctx, r);
 }

@@ -35,10 +35,16 @@ bool hgl_fb_resize(struct hgl_framebuffer *fb, int width, int height)
         depth = malloc(n * sizeof *depth);
     if (fb->stencil_bits > 0)
         stencil = malloc(n);
-    if (!color || (fb->depth_bits > 0 && !depth) || (fb->stencil_bits > 0 && !stencil)) {
+    const int tx = (width + HGL_TILE_W - 1) / HGL_TILE_W, ty = (height + HGL_TILE_H - 1) / HGL_TILE_H;
+    uint32_t *zmax = depth ? malloc((size_t)tx * (size_t)ty * sizeof *zmax) : NULL;
+    uint8_t *zscanned = depth ? malloc((size_t)tx * (size_t)ty) : NULL;
+    if (!color || (fb->depth_bits > 0 && (!depth || !zmax || !zscanned)) ||
+        (fb->stencil_bits > 0 && !stencil)) {
         free(color);
         free(depth);
         free(stencil);
+        free(zmax);
+        free(zscanned);
         return false;
     }
     memset(color, 0, n * 4);
@@ -52,11 +58,18 @@ bool hgl_fb_resize(struct hgl_framebuffer *fb, int width, int height)
     free(fb->color);
     free(fb->depth);
     free(fb->stencil);
+    free(fb->zmax);
+    free(fb->zscanned);
     fb->color = color;
     fb->depth = depth;
     fb->stencil = stencil;
+    fb->zmax = zmax;
+    fb->zscanned = zscanned;
+    fb->tiles_x = tx;
+    fb->tiles_y = ty;
     fb->width = width;
     fb->height = height;
+    hgl_fb_hiz_reset(fb);
     return true;
 }
 
@@ -65,10 +78,43 @@ void hgl_fb_free(struct hgl_framebuffer *fb)
     free(fb->color);
     free(fb->depth);
     free(fb->stencil);
+    free(fb->zmax);
+    free(fb->zscanned);
     fb->color = NULL;
     fb->depth = NULL;
     fb->stencil = NULL;
+    fb->zmax = NULL;
+    fb->zscanned = NULL;
     fb->width = fb->height = 0;
+}
+
+void hgl_fb_hiz_reset(struct hgl_framebuffer *fb)
+{
+    if (!fb->zmax)
+        return;
+    const size_t n = (size_t)fb->tiles_x * (size_t)fb->tiles_y;
+    for (size_t i = 0; i < n; i++)
+        fb->zmax[i] = fb->depth_max;
+    memset(fb->zscanned, 0, n);
+}
+
+void hgl_fb_hiz_cleared(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t value)
+{
+    if (!fb->zmax || r.x0 >= r.x1 || r.y0 >= r.y1)
+        return;
+    for (int ty = r.y0 / HGL_TILE_H; ty * HGL_TILE_H < r.y1; ty++)
+        for (int tx = r.x0 / HGL_TILE_W; tx * HGL_TILE_W < r.x1; tx++) {
+            /* the tile, as far as it is in the framebuffer */
+            const int x0 = tx * HGL_TILE_W, y0 = ty * HGL_TILE_H;
+            const int x1 = x0 + HGL_TILE_W < fb->width ? x0 + HGL_TILE_W : fb->width;
+            const int y1 = y0 + HGL_TILE_H < fb->height ? y0 + HGL_TILE_H : fb->height;
+            const size_t b = (size_t)ty * (size_t)fb->tiles_x + (size_t)tx;
+            if (r.x0 <= x0 && r.y0 <= y0 && r.x1 >= x1 && r.y1 >= y1)
+                fb->zmax[b] = value;
+            else if (value > fb->zmax[b])
+                fb->zmax[b] = value;
+            fb->zscanned[b] = 0;
+        }
 }
 
 /* A clear of rectangle r as runs of pixels: the number of runs (each row

@@ -14,6 +14,11 @@
 
 #define HGL_MAX_FB_SIZE 16384 /* OSMESA_MAX_WIDTH/HEIGHT and GL_MAX_VIEWPORT_DIMS */
 
+/* The screen tiles (raster.h): the threads' share of the screen, and the
+ * hierarchical depth's unit (zmax below). */
+#define HGL_TILE_W 256
+#define HGL_TILE_H 16
+
 struct hgl_framebuffer {
     int width, height;  /* 0 x 0 until storage is attached */
     uint8_t *color;     /* width * height * 4 bytes */
@@ -23,12 +28,32 @@ struct hgl_framebuffer {
     uint8_t *stencil;   /* width * height 8-bit values, or NULL without stencil */
     int stencil_bits;   /* 0 or 8 */
     bool no_alpha;      /* no alpha buffer: alpha stays 255, reads back as 1 */
+    /* Hierarchical depth: for each screen tile (tiles_x across, row by row
+     * of tiles), a value no smaller than any depth value in it; NULL
+     * without a depth buffer.  Every write keeps that so: a clear sets it
+     * (hgl_fb_hiz_cleared); under the tests LESS, LEQUAL, EQUAL and NEVER
+     * no write raises a value; before a draw under the others (which can),
+     * hgl_fb_hiz_reset; and a triangle lowers a tile's value only where it
+     * certainly writes every pixel of the tile (tri.c). */
+    uint32_t *zmax;
+    uint8_t *zscanned;  /* per tile: zmax was read off the buffer (tri.c), and
+                           nothing has set or lowered it since */
+    int tiles_x, tiles_y;
+    bool hiz_off;       /* the application may write the depth buffer itself
+                           (OSMesaGetDepthBuffer): zmax is never used */
 };
 
 /* A pixel rectangle [x0, x1) x [y0, y1). */
 struct hgl_rect {
     int x0, y0, x1, y1;
 };
+
+/* Every tile's zmax to the largest depth value: true whatever the buffer
+ * holds. */
+void hgl_fb_hiz_reset(struct hgl_framebuffer *fb);
+/* The depth buffer's rectangle r (inside the framebuffer) was set to
+ * value: the tiles inside r hold only value, the others it among theirs. */
+void hgl_fb_hiz_cleared(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t value);
 
 /* An empty framebuffer with a depth buffer of depth_bits (0: none) and no
  * stencil buffer; hgl_fb_want_stencil before the first resize adds one. */

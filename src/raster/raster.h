@@ -226,9 +226,10 @@ struct hgl_prepared {
  * allow it, else in blocks of HGL_BLOCK_ROWS rows, rejected or accepted
  * whole the same way, then in the pixel loop's chunks (accepted whole from
  * their ends) and pixels.  HGL_TILE_W is a multiple of HGL_CHUNK, so that
- * tiles cut no chunk. */
-#define HGL_TILE_W 256
-#define HGL_TILE_H 16
+ * tiles cut no chunk.  Each tile also keeps a bound on its depth values
+ * (fb/framebuffer.h, zmax), which rejects a triangle's part in it whole
+ * when the depth test would fail at every pixel. */
+/* (HGL_TILE_W and HGL_TILE_H are in fb/framebuffer.h) */
 #define HGL_BLOCK_ROWS 8
 
 /* Set up triangle (v0, v1, v2) for drawing; false when nothing can be drawn.

@@ -711,6 +711,67 @@ static bool classify_rect(const struct hgl_tri_setup *tri, struct hgl_rect r, st
     return true;
 }
 
+/* The least and greatest depth values the pixel loop computes at the pixel
+ * centres of r (stencil_and_depth, hgl_ref_depth_value): the value is
+ * ((f px + r_y) scale + offset) + toffset, rounded operation by operation,
+ * each monotonic in its argument, then hgl_fb_depth_value, monotonic too;
+ * so the extremes are those at the corners, where rect_range finds the
+ * plane's.  False when they are not finite (nothing is known). */
+static bool depth_range(const struct hgl_raster_state *st, const struct hgl_framebuffer *fb,
+                        const struct hgl_tri_setup *tri, struct hgl_rect r, uint32_t *zlo,
+                        uint32_t *zhi)
+{
+    double lo, hi;
+    if (!rect_range(tri->zplane, r, &lo, &hi))
+        return false;
+    const double a = lo * st->depth_scale + st->depth_offset + tri->depth_offset;
+    const double b = hi * st->depth_scale + st->depth_offset + tri->depth_offset;
+    if (!isfinite(a) || !isfinite(b))
+        return false;
+    const uint32_t za = hgl_fb_depth_value(fb, a), zb = hgl_fb_depth_value(fb, b);
+    *zlo = za < zb ? za : zb;
+    *zhi = za < zb ? zb : za;
+    return true;
+}
+
+/* Parts of fewer pixels are not judged against their tile's depth bound:
+ * the pixel loop's own early test (chunk_hidden) costs them less. */
+#define HIZ_MIN_PIXELS 64
+
+/* Is every pixel of part r of tile b certainly hidden: its depth value at
+ * least the tile's bound under LESS, above it under LEQUAL, so that the
+ * test fails wherever the buffer holds a value no greater?  A bound that
+ * does not tell, for a part of half the tile or more, is first read off
+ * the buffer (the tile's greatest value: a quad's two triangles, say, each
+ * cover a tile on their diagonal only in part, and lower no bound there),
+ * once until it is set or lowered again. */
+static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
+                     const struct hgl_kernels *K, const struct hgl_tri_setup *tri,
+                     struct hgl_rect r, int b)
+{
+    const int area = (r.x1 - r.x0) * (r.y1 - r.y0);
+    uint32_t lo, hi;
+    if (area < HIZ_MIN_PIXELS || !depth_range(st, fb, tri, r, &lo, &hi))
+        return false;
+    const bool less = st->depth_func == HGL_DEPTH_LESS;
+    if (less ? lo >= fb->zmax[b] : lo > fb->zmax[b])
+        return true;
+    if (fb->zscanned[b] || 2 * area < HGL_TILE_W * HGL_TILE_H)
+        return false;
+    const int x0 = b % fb->tiles_x * HGL_TILE_W, y0 = b / fb->tiles_x * HGL_TILE_H;
+    const int x1 = x0 + HGL_TILE_W < fb->width ? x0 + HGL_TILE_W : fb->width;
+    const int y1 = y0 + HGL_TILE_H < fb->height ? y0 + HGL_TILE_H : fb->height;
+    uint32_t mx = 0;
+    for (int y = y0; y < y1; y++) {
+        uint32_t rlo, rhi;
+        K->zrange(fb->depth + (size_t)y * (size_t)fb->width + (size_t)x0, x1 - x0, &rlo, &rhi);
+        mx = rhi > mx ? rhi : mx;
+    }
+    fb->zmax[b] = mx;
+    fb->zscanned[b] = 1;
+    return less ? lo >= mx : lo > mx;
+}
+
 /* Draw the part r of the box with fn, as classified (t->edges_in,
  * t->planes_in).  With `blocks`, a part not accepted whole goes block by
  * block of HGL_BLOCK_ROWS rows, each again rejected or accepted whole
@@ -754,7 +815,23 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
      * its box's sides) and never lie inside it whole: where no plane cuts
      * the triangle, such a part is drawn as it is, without classifying. */
     const bool planes = p->tri.test_depth_planes || p->tri.nclip;
-    if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
+    /* The tiles' depth bounds (fb/framebuffer.h, zmax), under LESS and
+     * LEQUAL without a stencil test (whose depth-fail operation a skipped
+     * pixel would miss): a part whose every pixel would fail against its
+     * tile's bound is skipped; and where the triangle certainly covers a
+     * tile whole and writes every pixel of it (no alpha test or stipple to
+     * drop one), each pixel then holds at most the triangle's depth there
+     * (the less of the two), so the bound comes down to the part's
+     * greatest depth value if that is less. */
+    const bool hiz = depth && fb->zmax && !fb->hiz_off && !st->stencil_test &&
+                     (st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL);
+    const bool lower = hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
+    const int tx0 = r.x0 / HGL_TILE_W, ty0 = r.y0 / HGL_TILE_H;
+    const bool one_tile = (r.x1 - 1) / HGL_TILE_W == tx0 && (r.y1 - 1) / HGL_TILE_H == ty0;
+    if (!planes && r.x0 == box->x0 && r.x1 == box->x1 && (!hiz || one_tile)) {
+        /* (such a part is never inside the triangle whole: no lowering) */
+        if (hiz && hiz_skip(st, fb, t.k, &p->tri, r, ty0 * fb->tiles_x + tx0))
+            return;
         raster_part(fn, &t, r, false);
         return;
     }
@@ -769,8 +846,19 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
             int c = -1; /* (past the end: the last run is drawn) */
             const struct hgl_rect tr =
                 rect_meet(r, (struct hgl_rect){tx, ty, tx + HGL_TILE_W, ty + HGL_TILE_H});
-            if (tx < r.x1 && classify_rect(&p->tri, tr, &t))
+            const int b = ty / HGL_TILE_H * fb->tiles_x + tx / HGL_TILE_W;
+            if (tx < r.x1 && !(hiz && hiz_skip(st, fb, t.k, &p->tri, tr, b)) &&
+                classify_rect(&p->tri, tr, &t)) {
                 c = t.edges_in + 2 * t.planes_in;
+                uint32_t lo, hi;
+                if (lower && c == 3 && tr.x0 == tx && tr.y0 == ty &&
+                    tr.x1 == (tx + HGL_TILE_W < fb->width ? tx + HGL_TILE_W : fb->width) &&
+                    tr.y1 == (ty + HGL_TILE_H < fb->height ? ty + HGL_TILE_H : fb->height) &&
+                    depth_range(st, fb, &p->tri, tr, &lo, &hi) && hi < fb->zmax[b]) {
+                    fb->zmax[b] = hi; /* (the part is drawn below, with this run or the next) */
+                    fb->zscanned[b] = 0;
+                }
+            }
             if (c == run_class && c >= 0) {
                 run.x1 = tr.x1;
                 continue;

@@ -15,3 +15,4 @@ unit_tests += [
   ['raster_parallel', files('test_parallel.c'), 'public', 'raster'],
   ['raster_hierarchy', files('test_hierarchy.c'), 'internal', 'raster'],
 ]
+unit_tests += [['raster_hiz', files('test_hiz.c'), 'internal', 'raster']]

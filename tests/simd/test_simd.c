@@ -696,12 +696,13 @@ static void render_all(int bits, unsigned char *color, uint32_t *depth, size_t *
         glFinish();
         reset();
         memcpy(color + (size_t)k * W * H * 4, buf, sizeof buf);
-        GLint dw, dh, bpv;
-        void *dp;
-        assert_true(OSMesaGetDepthBuffer(ctx, &dw, &dh, &bpv, &dp));
-        *depth_bytes = (size_t)dw * (size_t)dh * (size_t)bpv;
-        assert_true(*depth_bytes <= (size_t)W * H * 4);
-        memcpy((unsigned char *)depth + (size_t)k * W * H * 4, dp, *depth_bytes);
+        /* (read back, not through OSMesaGetDepthBuffer, which would stop
+         * the tiles' depth bounds for the scenes after it: each stored
+         * value reads back as its own 32-bit one) */
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth + (size_t)k * W * H);
+        assert_int_equal(glGetError(), GL_NO_ERROR);
+        *depth_bytes = (size_t)W * H * 4;
     }
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
