@@ -325,6 +325,16 @@ void hgl_dl_fini(struct hgl_context *ctx);
 void hgl_lighting_init(struct hgl_context *ctx);
 void hgl_track_color_material(struct hgl_context *ctx, const float color[4]);
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v);
+/* hgl_light_emitted with the lighting state l (a copy of the context's,
+ * into which the color material is tracked instead) and the normal matrix
+ * nm (hgl_normal_matrix): the context is only read, so threads can light
+ * at once, each with its own copy.  A vertex's color depends only on its
+ * own elements (the color material takes the vertex's own color), so a
+ * copy taken before a draw lights every vertex of it as the context would. */
+void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
+                    struct hgl_vertex *v);
+/* The matrix that takes normals to eye space (cached in the context). */
+const double *hgl_normal_matrix(struct hgl_context *ctx);
 
 /* Push the color buffer out to the client's buffer (OSMesa semantics). */
 void hgl_flush_to_client(struct hgl_context *ctx);

@@ -476,6 +476,7 @@ struct gather_job {
     GLenum itype;
     uint32_t *slot;     /* glDrawElements' slot of each index's first use, or NULL */
     struct strides st;
+    const double *nm;   /* with lighting, the normal matrix (hgl_normal_matrix); else NULL */
 };
 
 /* Thread index of count gathers its share of the elements into ctx->verts.
@@ -494,6 +495,10 @@ static void gather_job(void *arg, int index, int count)
     const size_t first = g->first;
     size_t lo, hi;
     hgl_pool_range(g->count, index, count, &lo, &hi);
+    /* (lit with a copy of the lighting state of its own: hgl_light_with) */
+    struct hgl_lighting light;
+    if (g->nm)
+        light = ctx->lighting;
     for (size_t k = lo; k < hi; k++) {
         size_t i = draw_element(indices, itype, first, k);
         struct hgl_vertex *v = &ctx->verts[k];
@@ -507,9 +512,10 @@ static void gather_job(void *arg, int index, int count)
             }
         }
         gather_element(ctx, &g->st, i, v);
-        /* lighting (which tracks the color material through the context) is
-         * done alone; without it this only copies the color */
-        hgl_finish_vertex(ctx, v);
+        if (g->nm)
+            hgl_light_with(ctx, &light, g->nm, v);
+        else
+            hgl_finish_vertex(ctx, v); /* (unlit: the color copied) */
     }
     if (!slot || count == 1)
         return;
@@ -546,22 +552,21 @@ static const void *indices_from(const void *indices, GLenum itype, size_t k)
 }
 
 /* What a draw leaves in the context, from its last element: the index
- * array's current index, and with the vertex cache (slot) the color
- * material of the last vertex (which the cache's copies did not track). */
+ * array's current index, and under lighting the color material of the
+ * last vertex (the vertices were lit with copies of the lighting state,
+ * hgl_light_with, into which the color material was tracked instead). */
 static void leave_current(struct hgl_context *ctx, size_t count, const void *indices,
-                          GLenum itype, size_t first, bool slot)
+                          GLenum itype, size_t first)
 {
     /* the index array leaves the current index at the last element's */
     if (ctx->index_array.enabled)
         ctx->current_index = array_index(ctx, draw_element(indices, itype, first, count - 1));
-    /* lighting with color material leaves the material at the last
-     * vertex's color, copied or not */
-    if (slot && ctx->lighting_enabled && ctx->color_material) {
+    if (ctx->lighting_enabled && ctx->color_material) {
         float c[4]; /* (the vertices hold their lit colors by now) */
         memcpy(c, ctx->current_color, sizeof c);
         if (ctx->color_array.enabled)
             color_at(&ctx->color_array,
-                     element(&ctx->color_array, draw_element(indices, itype, 0, count - 1)), c);
+                     element(&ctx->color_array, draw_element(indices, itype, first, count - 1)), c);
         hgl_track_color_material(ctx, c);
     }
 }
@@ -709,15 +714,15 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
     strides_of(ctx, &st);
     if (can_source(ctx, prim)) {
         struct element_source src = {ctx, NULL, 0, 0, elem, st};
-        leave_current(ctx, count, indices, itype, 0, true);
+        leave_current(ctx, count, indices, itype, 0);
         hgl_draw_sourced(ctx, prim, element_vertices, &src, nv, remap, count);
         return true;
     }
-    for (size_t k = 0; k < nv; k++) {
-        gather_element(ctx, &st, elem[k], &ctx->verts[k]);
-        hgl_finish_vertex(ctx, &ctx->verts[k]);
-    }
-    leave_current(ctx, count, indices, itype, 0, true);
+    /* lit (can_source refused), each unique vertex once, in parallel */
+    struct gather_job job = {ctx, nv, 0, elem, GL_UNSIGNED_INT, NULL, st, hgl_normal_matrix(ctx)};
+    hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? hgl_pool_get(&ctx->pool, &ctx->pool_threads) : NULL,
+                 gather_job, &job);
+    leave_current(ctx, count, indices, itype, 0);
     hgl_draw_indexed(ctx, prim, ctx->verts, nv, remap, count);
     return true;
 }
@@ -728,11 +733,12 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
 {
     if (!ctx->vertex_array.enabled || count == 0)
         return;
-    /* Lighting changes the context as it goes (the color material, a cached
-     * matrix): the elements are gathered in parallel only without it. */
+    /* (lit vertices too: each thread lights with a copy of the lighting
+     * state, hgl_light_with, and the normal matrix found here first) */
     struct hgl_pool *pool = NULL;
-    if (count >= GATHER_PARALLEL_MIN && !ctx->lighting_enabled)
+    if (count >= GATHER_PARALLEL_MIN)
         pool = hgl_pool_get(&ctx->pool, &ctx->pool_threads);
+    const double *nm = ctx->lighting_enabled ? hgl_normal_matrix(ctx) : NULL;
     /* glDrawElements names most vertices several times (a mesh's about six):
      * each index's vertex, lighting included, is made once.  Filled polygons
      * then draw it through the post-transform cache (draw_unique), so that
@@ -797,12 +803,12 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
             struct element_source src = {ctx, ix, itype, f, NULL, st};
             hgl_draw_sourced(ctx, prim, element_vertices, &src, m, NULL, m);
         } else {
-            struct gather_job job = {ctx, m, f, ix, itype, slot, st};
+            struct gather_job job = {ctx, m, f, ix, itype, slot, st, nm};
             hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);
             hgl_draw_vertices(ctx, prim, ctx->verts, m);
         }
     }
-    leave_current(ctx, count, indices, itype, first, slot != NULL);
+    leave_current(ctx, count, indices, itype, first);
 }
 
 GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)

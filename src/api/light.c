@@ -396,14 +396,20 @@ GLAPI void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
 
 /* With GL_COLOR_MATERIAL on, the current color is the tracked material
  * parameter (spec 2.13.3): called whenever the current color changes. */
-void hgl_track_color_material(struct hgl_context *ctx, const float color[4])
+/* The color material's tracking of color into the materials of l. */
+static void track_into(const struct hgl_context *ctx, struct hgl_lighting *l, const float color[4])
 {
     double c[4] = {color[0], color[1], color[2], color[3]};
     GLenum f = ctx->color_material_face;
     if (f != GL_BACK)
-        set_material(&ctx->lighting.material[0], ctx->color_material_mode, c);
+        set_material(&l->material[0], ctx->color_material_mode, c);
     if (f != GL_FRONT)
-        set_material(&ctx->lighting.material[1], ctx->color_material_mode, c);
+        set_material(&l->material[1], ctx->color_material_mode, c);
+}
+
+void hgl_track_color_material(struct hgl_context *ctx, const float color[4])
+{
+    track_into(ctx, &ctx->lighting, color);
 }
 
 /* --- lighting a vertex ----------------------------------------------------- */
@@ -430,13 +436,23 @@ static const double *normal_matrix(struct hgl_context *ctx)
     return ctx->normal_matrix;
 }
 
+const double *hgl_normal_matrix(struct hgl_context *ctx)
+{
+    return normal_matrix(ctx);
+}
+
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v)
 {
+    hgl_light_with(ctx, &ctx->lighting, normal_matrix(ctx), v);
+}
+
+void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
+                    struct hgl_vertex *v)
+{
     if (ctx->color_material)
-        hgl_track_color_material(ctx, v->color);
+        track_into(ctx, ls, v->color);
     double eye[4];
     hgl_mat_transform(modelview(ctx), v->obj, eye);
-    const double *nm = normal_matrix(ctx);
     double n[3];
     for (int k = 0; k < 3; k++)
         n[k] = v->normal[0] * nm[0 * 3 + k] + v->normal[1] * nm[1 * 3 + k] + v->normal[2] * nm[2 * 3 + k];
@@ -454,9 +470,9 @@ void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v)
             for (int k = 0; k < 3; k++)
                 n[k] /= l;
     }
-    hgl_light_vertex(&ctx->lighting, 0, eye, n, v->color);
-    if (ctx->lighting.two_side)
-        hgl_light_vertex(&ctx->lighting, 1, eye, n, v->back_color);
+    hgl_light_vertex(ls, 0, eye, n, v->color);
+    if (ls->two_side)
+        hgl_light_vertex(ls, 1, eye, n, v->back_color);
     else
         memcpy(v->back_color, v->color, sizeof v->back_color);
 }

@@ -174,7 +174,10 @@ static void draw(enum scene sc, bool immediate, struct result *r)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, grid_idx16);
         else if (elements)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, grid_idx);
-        else
+        else if (sc == LIT_ARRAYS) { /* (in two: the second's first element is not 0) */
+            glDrawArrays(mode, 0, 3 * 4001);
+            glDrawArrays(mode, 3 * 4001, count - 3 * 4001);
+        } else
             glDrawArrays(mode, 0, count);
     } else {
         glBegin(mode);
