@@ -823,18 +823,24 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
      * drop one), each pixel then holds at most the triangle's depth there
      * (the less of the two), so the bound comes down to the part's
      * greatest depth value if that is less. */
-    const bool hiz = depth && fb->zmax && !fb->hiz_off && !st->stencil_test &&
+    const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
+    const bool hiz = !small && depth && fb->zmax && !fb->hiz_off && !st->stencil_test &&
                      (st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL);
-    const bool lower = hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
-    const int tx0 = r.x0 / HGL_TILE_W, ty0 = r.y0 / HGL_TILE_H;
-    const bool one_tile = (r.x1 - 1) / HGL_TILE_W == tx0 && (r.y1 - 1) / HGL_TILE_H == ty0;
-    if (!planes && r.x0 == box->x0 && r.x1 == box->x1 && (!hiz || one_tile)) {
-        /* (such a part is never inside the triangle whole: no lowering) */
-        if (hiz && hiz_skip(st, fb, t.k, &p->tri, r, ty0 * fb->tiles_x + tx0))
+    if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
+        /* (such a part is never inside the triangle whole: it lowers no
+         * bound; and one too small for the bounds spans tiles as it likes) */
+        if (!hiz) {
+            raster_part(fn, &t, r, false);
             return;
-        raster_part(fn, &t, r, false);
-        return;
+        }
+        const int tx0 = r.x0 / HGL_TILE_W, ty0 = r.y0 / HGL_TILE_H;
+        if ((r.x1 - 1) / HGL_TILE_W == tx0 && (r.y1 - 1) / HGL_TILE_H == ty0) {
+            if (!hiz_skip(st, fb, t.k, &p->tri, r, ty0 * fb->tiles_x + tx0))
+                raster_part(fn, &t, r, false);
+            return;
+        }
     }
+    const bool lower = hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
     /* The screen tiles r meets, row by row of tiles, each tile rejected or
      * accepted whole where it can be.  Neighbours in a row that classify
      * alike are drawn as one part (one span per row instead of one per
