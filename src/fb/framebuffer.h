@@ -37,7 +37,7 @@ struct hgl_framebuffer {
      * certainly writes every pixel of the tile (tri.c). */
     uint32_t *zmax;
     uint8_t *zscanned;  /* per tile: zmax was read off the buffer (tri.c), and
-                           nothing has set or lowered it since */
+                           no part drawn there has written depth values since */
     int tiles_x, tiles_y;
     bool hiz_off;       /* the application may write the depth buffer itself
                            (OSMesaGetDepthBuffer): zmax is never used */

@@ -744,7 +744,8 @@ static bool depth_range(const struct hgl_raster_state *st, const struct hgl_fram
  * does not tell, for a part of half the tile or more, is first read off
  * the buffer (the tile's greatest value: a quad's two triangles, say, each
  * cover a tile on their diagonal only in part, and lower no bound there),
- * once until it is set or lowered again. */
+ * once until a part drawn in the tile writes depth values (which may then
+ * lie below it), or the bound is set or lowered. */
 static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
                      const struct hgl_kernels *K, const struct hgl_tri_setup *tri,
                      struct hgl_rect r, int b)
@@ -835,8 +836,11 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
         }
         const int tx0 = r.x0 / HGL_TILE_W, ty0 = r.y0 / HGL_TILE_H;
         if ((r.x1 - 1) / HGL_TILE_W == tx0 && (r.y1 - 1) / HGL_TILE_H == ty0) {
-            if (!hiz_skip(st, fb, t.k, &p->tri, r, ty0 * fb->tiles_x + tx0))
+            const int b = ty0 * fb->tiles_x + tx0;
+            if (!hiz_skip(st, fb, t.k, &p->tri, r, b)) {
                 raster_part(fn, &t, r, false);
+                fb->zscanned[b] &= !st->depth_write; /* (its values may be lower now) */
+            }
             return;
         }
     }
@@ -856,6 +860,8 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
             if (tx < r.x1 && !(hiz && hiz_skip(st, fb, t.k, &p->tri, tr, b)) &&
                 classify_rect(&p->tri, tr, &t)) {
                 c = t.edges_in + 2 * t.planes_in;
+                if (hiz) /* (drawn below: a bound read off the buffer may be loose then) */
+                    fb->zscanned[b] &= !st->depth_write;
                 uint32_t lo, hi;
                 if (lower && c == 3 && tr.x0 == tx && tr.y0 == ty &&
                     tr.x1 == (tx + HGL_TILE_W < fb->width ? tx + HGL_TILE_W : fb->width) &&
