@@ -298,9 +298,58 @@ AVX2 static inline __m256 ftex_log2_avx2(__m256 m)
     return sel_ps(_mm256_cmp_ps(m, inf, _CMP_EQ_OQ), inf, l);
 }
 
+/* The least (max false) or the greatest (max true) of eight ints. */
+AVX2 static inline int extreme8(__m256i v, bool max)
+{
+    __m128i a = _mm256_castsi256_si128(v), b = _mm256_extracti128_si256(v, 1);
+    a = max ? _mm_max_epi32(a, b) : _mm_min_epi32(a, b);
+    b = _mm_shuffle_epi32(a, 0x4e);
+    a = max ? _mm_max_epi32(a, b) : _mm_min_epi32(a, b);
+    b = _mm_shuffle_epi32(a, 0xb1);
+    a = max ? _mm_max_epi32(a, b) : _mm_min_epi32(a, b);
+    return _mm_cvtsi128_si32(a);
+}
+
+/* The four texels of GL_LINEAR for eight pixels, as hgl_ftex_sample
+ * addresses them (columns i0 and i0 + 1 of rows j0 and j0 + 1, wrapped).
+ * Where all eight lanes are pixels to draw (full), share one row j0 and
+ * have their columns within eight texels of each other, away from the
+ * level's right edge, as along a row of a magnified or nearly one-to-one
+ * texture: from two loads of nine texels per row and a permutation each.
+ * Else gathered (and at once for a vector not full: a short span, where
+ * the test would cost more than it saves). */
+AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, __m256i i0,
+                                     __m256i j0, __m256i mw, __m256i mh, __m128i shift,
+                                     __m256i g[4])
+{
+    const int *tx = (const int *)(const void *)im->texels;
+    const __m256i jm = _mm256_and_si256(j0, mh);
+    const int ilo = full ? extreme8(i0, false) : -1, imax = full ? extreme8(i0, true) : 0;
+    const int jlo = full ? extreme8(jm, false) : -1, jmax = full ? extreme8(jm, true) : 0;
+    if (full && jlo == jmax && ilo >= 0 && imax - ilo < 8 && ilo <= im->width - 9) {
+        const size_t w = (size_t)im->width;
+        const int *r0 = tx + (size_t)jlo * w + (size_t)ilo;
+        const int *r1 = tx + (size_t)(((unsigned)jlo + 1u) & ((unsigned)im->height - 1u)) * w + (size_t)ilo;
+        const __m256i rel = _mm256_sub_epi32(i0, _mm256_set1_epi32(ilo));
+        g[0] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)r0), rel);
+        g[1] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(r0 + 1)), rel);
+        g[2] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)r1), rel);
+        g[3] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(r1 + 1)), rel);
+        return;
+    }
+    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
+    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
+    const __m256i y0 = _mm256_sll_epi32(jm, shift);
+    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
+    g[0] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x0), 4);
+    g[1] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x1), 4);
+    g[2] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x0), 4);
+    g[3] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x1), 4);
+}
+
 /* hgl_ftex_sample for eight (s, t) in one level. */
 AVX2 static inline void ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s,
-                                         __m256 t, __m256 out[4])
+                                         __m256 t, bool full, __m256 out[4])
 {
     const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
     const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
@@ -321,14 +370,9 @@ AVX2 static inline void ftex_sample_avx2(const struct hgl_teximage *im, bool lin
     const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
     const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
     const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
-    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
-    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
-    const __m256i y0 = _mm256_sll_epi32(_mm256_and_si256(j0, mh), shift);
-    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
-    const __m256i g00 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x0), 4);
-    const __m256i g10 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x1), 4);
-    const __m256i g01 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x0), 4);
-    const __m256i g11 = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x1), 4);
+    __m256i g[4];
+    ftex_texels4(im, full, i0, j0, mw, mh, shift, g);
+    const __m256i g00 = g[0], g10 = g[1], g01 = g[2], g11 = g[3];
     const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
     const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
     const __m256 w01 = _mm256_mul_ps(nal, be), w11 = _mm256_mul_ps(al, be);
@@ -419,11 +463,11 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
             }
         }
         __m256 T[4];
-        ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, T);
+        ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, am == 0xff, T);
         if (L.la != L.lb) {
             const __m256 nf = _mm256_sub_ps(one, fv);
             __m256 U[4];
-            ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, U);
+            ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, am == 0xff, U);
             for (int k = 0; k < 4; k++)
                 T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fv, U[k]));
         }
