@@ -78,7 +78,7 @@ AVX2 static int depth_avx2(const struct hgl_depth_args *d, int x0, int n, uint8_
     const __m256d step = _mm256_setr_pd(0.5, 1.5, 2.5, 3.5);
     const __m128i maxv = _mm_set1_epi32((int)d->max), bias = _mm_set1_epi32((int)0x80000000u);
     const __m128i fl = _mm_set1_epi32(d->func & 1 ? -1 : 0), fe = _mm_set1_epi32(d->func & 2 ? -1 : 0),
-                  fg = _mm_set1_epi32(d->func & 4 ? -1 : 0), wr = _mm_set1_epi32(d->write ? -1 : 0);
+                  fg = _mm_set1_epi32(d->func & 4 ? -1 : 0);
     const __m128i one = _mm_set1_epi32(1);
     int pass = 0, i = 0;
     for (; i + 4 <= n; i += 4) {
@@ -104,7 +104,11 @@ AVX2 static int depth_avx2(const struct hgl_depth_args *d, int x0, int n, uint8_
         const __m128i keep = _mm_and_si128(ok, cm);
         const int m = _mm_movemask_ps(_mm_castsi128_ps(keep));
         if (m) {
-            _mm_maskstore_epi32((int *)(zrow + x), _mm_and_si128(keep, wr), z);
+            /* (the four pixels are the chunk's, so this thread's to write
+             * back as they were where nothing passes: a plain store, as a
+             * masked one is slow on some CPUs) */
+            if (d->write)
+                _mm_storeu_si128((__m128i *)(zrow + x), _mm_blendv_epi8(stored, z, keep));
             pass += __builtin_popcount((unsigned)m);
         }
         store4(cov + i, _mm_and_si128(keep, one));
@@ -503,7 +507,16 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         const __m256i px = _mm256_or_si256(
             _mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
             _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
-        _mm256_maskstore_epi32((int *)(void *)(rgba + 4 * i), act, px);
+        /* (a masked store is slow on some CPUs: eight pixels of the chunk
+         * are this thread's to write back as they were where inactive; a
+         * vector past the chunk's end keeps the masked store) */
+        __m256i *dst = (__m256i *)(void *)(rgba + 4 * i);
+        if (am == 0xff)
+            _mm256_storeu_si256(dst, px);
+        else if (n - i >= 8)
+            _mm256_storeu_si256(dst, _mm256_blendv_epi8(_mm256_loadu_si256(dst), px, act));
+        else
+            _mm256_maskstore_epi32((int *)(void *)dst, act, px);
     }
 }
 
