@@ -535,7 +535,7 @@ static void gather_job(void *arg, int index, int count)
  * pieces draw the same primitives in the same order.  Without lighting,
  * filled polygons are not even gathered into a buffer: each vertex is made
  * from the arrays as it is transformed (hgl_draw_sourced). */
-#define PIECE 6144
+#define PIECE 12288
 
 static bool independent(enum hgl_prim prim)
 {

@@ -263,7 +263,7 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
  * So every triangle is set up once, by one thread, and every pixel is
  * written by one thread, in primitive order, with the same arithmetic as
  * with one thread: the image is bit-identical whatever the thread count. */
-#define BATCH 2048
+#define BATCH 4096
 #define SETUP_CHUNK 128           /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */

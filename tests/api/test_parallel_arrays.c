@@ -7,7 +7,7 @@
  * glDrawArrays and glDrawElements so).  The current attributes after the
  * draw are checked against what was set before it; the current index, which
  * the index array sets element by element, is the last element's.  Draws
- * longer than 6144 elements of independent primitives go through in
+ * longer than 12288 elements of independent primitives go through in
  * pieces (src/api/arrays.c): the arrays scenes here are longer.
  */
 #include "api_util.h"
