@@ -295,11 +295,11 @@ static void transform_job(void *arg, int index, int count)
     struct hgl_vertex made[HGL_SOURCE_RUN];
     for (size_t i = lo; i < hi;) {
         const size_t end = !j->src || hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN;
-        const struct hgl_vertex *v = j->v + i;
-        if (j->src) {
+        const struct hgl_vertex *v = made;
+        if (j->src)
             j->src(j->src_arg, i, end, made);
-            v = made;
-        }
+        else
+            v = j->v + i; /* (no v with a source: no offset from NULL) */
         for (; i < end; i++, v++) {
             struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
             hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
