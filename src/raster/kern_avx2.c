@@ -508,15 +508,21 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
             _mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
             _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
         /* (a masked store is slow on some CPUs: eight pixels of the chunk
-         * are this thread's to write back as they were where inactive; a
-         * vector past the chunk's end keeps the masked store) */
+         * are this thread's to write back as they were where inactive; past
+         * the chunk's end, its active pixels one by one) */
         __m256i *dst = (__m256i *)(void *)(rgba + 4 * i);
-        if (am == 0xff)
+        if (am == 0xff) {
             _mm256_storeu_si256(dst, px);
-        else if (n - i >= 8)
+        } else if (n - i >= 8) {
             _mm256_storeu_si256(dst, _mm256_blendv_epi8(_mm256_loadu_si256(dst), px, act));
-        else
-            _mm256_maskstore_epi32((int *)(void *)dst, act, px);
+        } else {
+            uint32_t v[8];
+            _mm256_storeu_si256((__m256i *)(void *)v, px);
+            for (unsigned m = (unsigned)am; m; m &= m - 1) {
+                const int j = __builtin_ctz(m);
+                memcpy(rgba + 4 * (i + j), &v[j], 4);
+            }
+        }
     }
 }
 
