@@ -280,6 +280,9 @@ struct draw_job {
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
     int tiles_x, tiles_y;         /* the framebuffer's tiles, across and down */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
+    bool seq;                     /* GL_TRIANGLES: triangle t is vertices 3t, 3t + 1 and
+                                     3t + 2 (through remap), the last provoking, as
+                                     hgl_assemble makes them; batch_idx is not used */
 };
 
 static struct hgl_pool *pool(struct hgl_context *ctx)
@@ -311,7 +314,14 @@ static void transform_job(void *arg, int index, int count)
 static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
 {
     const struct hgl_rvertex *rv = j->ctx->rverts;
+    size_t seq[4];
     const size_t *i = j->ctx->batch_idx[t];
+    if (j->seq) {
+        for (int k = 0; k < 3; k++)
+            seq[k] = j->remap ? j->remap[3 * t + (size_t)k] : 3 * t + (size_t)k;
+        seq[3] = seq[2];
+        i = seq;
+    }
     return hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], p) &&
            hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
 }
@@ -429,6 +439,19 @@ static void raster_job(void *arg, int index, int count)
                 hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[list[e]], r);
         }
     }
+}
+
+/* GL_TRIANGLES of one batch (seq) in one run of the pool: the vertices
+ * transformed, and after a barrier the triangles set up, binned and drawn
+ * as raster_job draws a batch, with no assembling on the calling thread in
+ * between (which would leave the workers idle while it runs). */
+static void transform_raster_job(void *arg, int index, int count)
+{
+    const struct draw_job *j = arg;
+    transform_job(arg, index, count);
+    if (count > 1)
+        hgl_pool_barrier(j->ctx->pool);
+    raster_job(arg, index, count);
 }
 
 /* Is a batch too small to be worth waking the workers for? */
@@ -685,6 +708,23 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     derive_vertex_state(ctx, st.sampler != NULL, &vs);
     struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .src = src,
                            .src_arg = src_arg, .n = nv, .remap = remap};
+    /* Filled GL_TRIANGLES of one batch, enough of them for the workers:
+     * transformed, assembled and drawn in one run (transform_raster_job). */
+    struct hgl_pool *pl = pool(ctx);
+    if (prim == HGL_PRIM_TRIANGLES && pl && !st.polygon_smooth && ctx->polygon_mode[0] == GL_FILL &&
+        ctx->polygon_mode[1] == GL_FILL && n / 3 >= PARALLEL_MIN_TRIS && n / 3 <= BATCH &&
+        nv >= 4 * PARALLEL_MIN_TRIS) {
+        job.tiles_x = (ctx->fb.width + HGL_TILE_W - 1) / HGL_TILE_W;
+        job.tiles_y = (ctx->fb.height + HGL_TILE_H - 1) / HGL_TILE_H;
+        if (bins_ready(ctx, job.tiles_x * job.tiles_y)) {
+            job.seq = true;
+            job.ntris = n / 3;
+            atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
+            atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
+            hgl_pool_run(pl, transform_raster_job, &job);
+            return;
+        }
+    }
     if (nv >= 4 * PARALLEL_MIN_TRIS)
         hgl_pool_run(pool(ctx), transform_job, &job);
     else

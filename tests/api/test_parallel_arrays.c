@@ -67,10 +67,10 @@ static void make_triangles(void)
 
 enum scene {
     ARRAYS,         /* glDrawArrays: color, texture coordinate and normal arrays */
-    ELEMENTS,       /* glDrawElements of a grid: each vertex named up to six times */
+    ELEMENTS,       /* glDrawElements of a grid, flat: each vertex named up to six times */
     OUTLINES,       /* glPolygonMode GL_LINE: the edge flag array picks the edges */
     INDEX,          /* the index and edge flag arrays, filled */
-    LIT_ELEMENTS,   /* lighting with color material (gathered on one thread) */
+    LIT_ELEMENTS,   /* lighting with color material (lit by every thread) */
     INDEX_ELEMENTS, /* the index array with glDrawElements (GLushort): no vertex sharing */
     LIT_ARRAYS,     /* lighting with color material, glDrawArrays */
     STRIP,          /* one long GL_TRIANGLE_STRIP (not cut into pieces) */
@@ -158,6 +158,8 @@ static void draw(enum scene sc, bool immediate, struct result *r)
         glEnableClientState(GL_INDEX_ARRAY);
     if (sc == OUTLINES)
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    if (sc == ELEMENTS) /* (each triangle the color of its last vertex: the provoking one) */
+        glShadeModel(GL_FLAT);
     if (sc == LIT_ELEMENTS || sc == LIT_ARRAYS) {
         glEnable(GL_LIGHTING);
         glEnable(GL_LIGHT0);
@@ -172,7 +174,11 @@ static void draw(enum scene sc, bool immediate, struct result *r)
     if (!immediate) {
         if (sc == INDEX_ELEMENTS)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_SHORT, grid_idx16);
-        else if (elements)
+        else if (sc == ELEMENTS) { /* (in two: each half is one batch, over 1024 vertices) */
+            const GLsizei h = count / 6 * 3;
+            glDrawElements(GL_TRIANGLES, h, GL_UNSIGNED_INT, grid_idx);
+            glDrawElements(GL_TRIANGLES, count - h, GL_UNSIGNED_INT, grid_idx + h);
+        } else if (elements)
             glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, grid_idx);
         else if (sc == LIT_ARRAYS) { /* (in two: the second's first element is not 0) */
             glDrawArrays(mode, 0, 3 * 4001);
