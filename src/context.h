@@ -132,6 +132,8 @@ struct hgl_context {
     struct hgl_framebuffer fb;
     GLenum format;                  /* OSMESA_RGBA, ... */
     void *user_buffer;              /* NULL until OSMesaMakeCurrent */
+    bool color_unflushed;           /* the color buffer was drawn into since it last went
+                                       to the client's (hgl_flush_to_client) */
     GLint user_width, user_height;
     GLint user_row_length;          /* OSMESA_ROW_LENGTH, 0 = width */
     bool user_y_up;                 /* OSMESA_Y_UP */

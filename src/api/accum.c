@@ -81,6 +81,8 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
     float *a = accum_buffer(ctx);
     if (!a)
         return;
+    if (op == GL_RETURN)
+        ctx->color_unflushed = true;
     for (int y = r.y0; y < r.y1; y++)
         for (int x = r.x0; x < r.x1; x++) {
             size_t i = (size_t)y * (size_t)fb->width + (size_t)x;

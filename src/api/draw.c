@@ -72,6 +72,7 @@ static enum hgl_blend_factor blend_factor_from_gl(GLenum f)
 
 void hgl_derive_raster_state(struct hgl_context *ctx, struct hgl_raster_state *st)
 {
+    ctx->color_unflushed = true; /* (every draw derives its state here first) */
     const GLint *vp = ctx->viewport;
     st->sx = vp[2] * 0.5;
     st->sy = vp[3] * 0.5;

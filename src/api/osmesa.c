@@ -92,6 +92,7 @@ static void transfer(struct hgl_context *ctx, bool to_client)
 void hgl_flush_to_client(struct hgl_context *ctx)
 {
     transfer(ctx, true);
+    ctx->color_unflushed = false;
 }
 
 static OSMesaContext create(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accum_bits)
@@ -178,12 +179,20 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
         width > HGL_MAX_FB_SIZE || height > HGL_MAX_FB_SIZE)
         return GL_FALSE;
     struct hgl_context *ctx = &c->gl;
+    /* The client's pixels are read in, so that what is not drawn keeps
+     * them; but not over what this context drew into this same buffer and
+     * has not flushed yet (bound again, or after another context), which
+     * would be lost. */
+    const bool keep = ctx->color_unflushed && buffer == ctx->user_buffer &&
+                      width == ctx->fb.width && height == ctx->fb.height;
     if (!hgl_fb_resize(&ctx->fb, width, height))
         return GL_FALSE;
     ctx->user_buffer = buffer;
     ctx->user_width = width;
     ctx->user_height = height;
-    transfer(ctx, false);
+    if (!keep)
+        transfer(ctx, false);
+    ctx->color_unflushed = keep;
     if (!ctx->viewport_set) {
         /* The first binding sizes the viewport and the scissor box. */
         ctx->viewport[0] = ctx->viewport[1] = 0;

@@ -187,6 +187,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     struct clear_job j = {.fb = &ctx->fb, .r = hgl_clear_rect(ctx)};
     if (mask & GL_COLOR_BUFFER_BIT) {
         j.color = true;
+        ctx->color_unflushed = true;
         for (int c = 0; c < 4; c++)
             j.rgba[c] = (uint8_t)floor(ctx->clear_color[c] * 255.0 + 0.5);
         for (int c = 0; c < 4; c++)

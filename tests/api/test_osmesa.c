@@ -783,6 +783,45 @@ static void test_destroy_current_context(void **state)
     tctx_free(t);
 }
 
+/* Drawing in one context, then in another, then binding the first again
+ * (to its own buffer) and finishing: what the first drew before the switch
+ * reaches its buffer, as with Mesa, whose contexts draw into the client's
+ * buffer.  And a buffer the client changed after a glFinish keeps those
+ * changes where the context draws nothing after it is bound again. */
+static void test_unflushed_drawing_survives_rebinding(void **state)
+{
+    (void)state;
+    OSMesaContext a = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL),
+                  b = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    unsigned char *ba = calloc(W * H, 4), *bb = calloc(W * H, 4);
+    assert_non_null(ba);
+    assert_non_null(bb);
+    assert_int_equal(OSMesaMakeCurrent(a, ba, GL_UNSIGNED_BYTE, W, H), GL_TRUE);
+    ortho_window(W, H);
+    glClearColor(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f, bg[3] / 255.0f);
+    glClear(GL_COLOR_BUFFER_BIT); /* (not flushed) */
+    assert_int_equal(OSMesaMakeCurrent(b, bb, GL_UNSIGNED_BYTE, W, H), GL_TRUE);
+    draw_frame(W, H);
+    glFinish();
+    check_client_frame(&formats[0], bb, W, H, W, true);
+    assert_int_equal(OSMesaMakeCurrent(a, ba, GL_UNSIGNED_BYTE, W, H), GL_TRUE);
+    assert_int_equal(OSMesaMakeCurrent(a, ba, GL_UNSIGNED_BYTE, W, H), GL_TRUE); /* (again) */
+    glColor4ub(fg[0], fg[1], fg[2], fg[3]);
+    rect(0, 0, W / 2, H, 0.0);
+    glFinish();
+    check_client_frame(&formats[0], ba, W, H, W, true); /* the clear and the rectangle */
+    /* flushed: the client's own change to its buffer is read in again */
+    ba[0] = (unsigned char)(bg[0] ^ 0x5a);
+    assert_int_equal(OSMesaMakeCurrent(a, ba, GL_UNSIGNED_BYTE, W, H), GL_TRUE);
+    glFinish();
+    assert_int_equal(ba[0], (bg[0] ^ 0x5a) & 0xff);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(a);
+    OSMesaDestroyContext(b);
+    free(ba);
+    free(bb);
+}
+
 static void test_free_client_buffer_before_destroy(void **state)
 {
     (void)state;
@@ -929,6 +968,7 @@ int main(void)
         cmocka_unit_test(test_current_context_per_thread),
         cmocka_unit_test(test_concurrent_big_scenes),
         cmocka_unit_test(test_destroy_current_context),
+        cmocka_unit_test(test_unflushed_drawing_survives_rebinding),
         cmocka_unit_test(test_free_client_buffer_before_destroy),
         cmocka_unit_test(test_get_proc_address),
     };
