@@ -235,19 +235,8 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
         sphere |= g->enabled && g->mode == GL_SPHERE_MAP;
         vs->texgen |= g->enabled;
     }
-    if (sphere) {
-        /* The inverse of the modelview's upper-left 3x3, for normals. */
-        double m3[16], inv[16];
-        hgl_mat_identity(m3);
-        for (int c = 0; c < 3; c++)
-            for (int r = 0; r < 3; r++)
-                m3[c * 4 + r] = vs->modelview[c * 4 + r];
-        if (!hgl_mat_invert(inv, m3))
-            hgl_mat_identity(inv);
-        for (int r = 0; r < 3; r++)
-            for (int c = 0; c < 3; c++)
-                vs->normal_matrix[r * 3 + c] = inv[c * 4 + r];
-    }
+    if (sphere) /* (the normals' matrix, as lighting takes it) */
+        memcpy(vs->normal_matrix, hgl_normal_matrix(ctx), sizeof vs->normal_matrix);
 }
 
 /* Triangles go through in batches: the assembler's index triples are
@@ -279,7 +268,6 @@ struct draw_job {
     size_t n;
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
-    int tiles_x, tiles_y;         /* the framebuffer's tiles, across and down */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
     bool seq;                     /* GL_TRIANGLES: triangle t is vertices 3t, 3t + 1 and
                                      3t + 2 (through remap), the last provoking, as
@@ -352,13 +340,29 @@ static struct tile_span box_tiles(const struct hgl_prepared *p, int tw)
                               (int)((unsigned)(b->y1 - 1) / HGL_TILE_H - ty0 + 1)};
 }
 
+/* Every tile b of the n spans, in the spans' order (triangle t0 + k for
+ * span k): counted in pos[b] (list NULL), or triangle t0 + k written to
+ * list[pos[b]++]. */
+static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *pos,
+                     uint32_t *list, size_t t0)
+{
+    for (size_t k = 0; k < n; k++)
+        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
+            for (int x = 0; x < span[k].nx; x++) {
+                if (list)
+                    list[pos[b + x]++] = (uint32_t)(t0 + k);
+                else
+                    pos[b + x]++;
+            }
+}
+
 /* Set up chunk c of the batch and make its lists: for each tile b with
  * bit c set in bin_mask[b], the triangles bin_list[c * SETUP_CHUNK * nt +
  * k] for k from bin_start[c * (nt + 1) + b] up to the next tile's start. */
 static void bin_chunk(const struct draw_job *j, size_t c)
 {
     struct hgl_context *ctx = j->ctx;
-    const int tw = j->tiles_x, nt = j->tiles_x * j->tiles_y;
+    const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t t0 = c * SETUP_CHUNK, t1 = chunk_end(j, c);
     struct tile_span span[SETUP_CHUNK];
     int lo = nt, hi = -1;
@@ -379,10 +383,7 @@ static void bin_chunk(const struct draw_job *j, size_t c)
     uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
     uint32_t *pos = ctx->bin_pos + c * (size_t)nt;
     memset(pos + lo, 0, (size_t)(hi - lo + 1) * sizeof *pos);
-    for (size_t k = 0; k < t1 - t0; k++)
-        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
-            for (int x = 0; x < span[k].nx; x++)
-                pos[b + x]++;
+    bin_pass(span, t1 - t0, tw, pos, NULL, t0);
     uint32_t total = 0;
     for (int b = lo; b <= hi; b++) {
         if (pos[b])
@@ -392,11 +393,7 @@ static void bin_chunk(const struct draw_job *j, size_t c)
         pos[b] = start[b];
     }
     start[hi + 1] = total;
-    uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
-    for (size_t k = 0; k < t1 - t0; k++)
-        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
-            for (int x = 0; x < span[k].nx; x++)
-                list[pos[b + x]++] = (uint32_t)(t0 + k);
+    bin_pass(span, t1 - t0, tw, pos, ctx->bin_list + c * SETUP_CHUNK * (size_t)nt, t0);
 }
 
 static void raster_job(void *arg, int index, int count)
@@ -412,7 +409,7 @@ static void raster_job(void *arg, int index, int count)
                                     (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         return;
     }
-    const int tw = j->tiles_x, nt = j->tiles_x * j->tiles_y;
+    const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
     /* 1: chunks of the batch, each to the first thread free to take it */
     for (;;) {
@@ -506,18 +503,25 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     return false;
 }
 
+/* The framebuffer's tile lists ready for the threads' run of a batch
+ * (raster_job): false without them. */
+static bool bins_for_run(struct hgl_context *ctx)
+{
+    const int nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
+    if (nt <= 0 || !bins_ready(ctx, nt))
+        return false;
+    atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
+    atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
+    return true;
+}
+
 static void flush_batch(struct draw_job *j)
 {
     struct hgl_context *ctx = j->ctx;
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
-    j->tiles_x = (ctx->fb.width + HGL_TILE_W - 1) / HGL_TILE_W;
-    j->tiles_y = (ctx->fb.height + HGL_TILE_H - 1) / HGL_TILE_H;
-    const int nt = j->tiles_x * j->tiles_y;
-    if (pl && nt > 0 && !small_batch(j) && bins_ready(ctx, nt)) {
-        atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
-        atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
+    if (pl && !small_batch(j) && bins_for_run(ctx)) {
         hgl_pool_run(pl, raster_job, j);
     } else {
         raster_job(j, 0, 1); /* (also if the bins could not be allocated) */
@@ -714,20 +718,14 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     struct hgl_pool *pl = pool(ctx);
     if (prim == HGL_PRIM_TRIANGLES && pl && !st.polygon_smooth && ctx->polygon_mode[0] == GL_FILL &&
         ctx->polygon_mode[1] == GL_FILL && n / 3 >= PARALLEL_MIN_TRIS && n / 3 <= BATCH &&
-        nv >= 4 * PARALLEL_MIN_TRIS) {
-        job.tiles_x = (ctx->fb.width + HGL_TILE_W - 1) / HGL_TILE_W;
-        job.tiles_y = (ctx->fb.height + HGL_TILE_H - 1) / HGL_TILE_H;
-        if (bins_ready(ctx, job.tiles_x * job.tiles_y)) {
-            job.seq = true;
-            job.ntris = n / 3;
-            atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
-            atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
-            hgl_pool_run(pl, transform_raster_job, &job);
-            return;
-        }
+        nv >= 4 * PARALLEL_MIN_TRIS && bins_for_run(ctx)) {
+        job.seq = true;
+        job.ntris = n / 3;
+        hgl_pool_run(pl, transform_raster_job, &job);
+        return;
     }
     if (nv >= 4 * PARALLEL_MIN_TRIS)
-        hgl_pool_run(pool(ctx), transform_job, &job);
+        hgl_pool_run(pl, transform_job, &job);
     else
         transform_job(&job, 0, 1);
     if (prim == HGL_PRIM_POINTS) {
