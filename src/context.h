@@ -327,7 +327,7 @@ void hgl_dl_fini(struct hgl_context *ctx);
 void hgl_lighting_init(struct hgl_context *ctx);
 void hgl_track_color_material(struct hgl_context *ctx, const float color[4]);
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v);
-/* hgl_light_emitted with the lighting state l (a copy of the context's,
+/* hgl_light_emitted with the lighting state ls (a copy of the context's,
  * into which the color material is tracked instead) and the normal matrix
  * nm (hgl_normal_matrix): the context is only read, so threads can light
  * at once, each with its own copy.  A vertex's color depends only on its

@@ -415,9 +415,10 @@ void hgl_track_color_material(struct hgl_context *ctx, const float color[4])
 /* --- lighting a vertex ----------------------------------------------------- */
 
 /* The matrix that takes normals to eye space: the inverse of the
- * modelview's upper-left 3x3 (n' = n M^-1, spec 2.10.3), row-major, with
- * GL_RESCALE_NORMAL's factor folded in; cached until the modelview changes. */
-static const double *normal_matrix(struct hgl_context *ctx)
+ * modelview's upper-left 3x3 (n' = n M^-1, spec 2.10.3), row-major (the
+ * identity for a singular one); cached until the modelview changes.
+ * GL_RESCALE_NORMAL's factor comes from its third row (hgl_light_with). */
+const double *hgl_normal_matrix(struct hgl_context *ctx)
 {
     if (ctx->normal_matrix_dirty) {
         const double *mv = modelview(ctx);
@@ -436,14 +437,9 @@ static const double *normal_matrix(struct hgl_context *ctx)
     return ctx->normal_matrix;
 }
 
-const double *hgl_normal_matrix(struct hgl_context *ctx)
-{
-    return normal_matrix(ctx);
-}
-
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v)
 {
-    hgl_light_with(ctx, &ctx->lighting, normal_matrix(ctx), v);
+    hgl_light_with(ctx, &ctx->lighting, hgl_normal_matrix(ctx), v);
 }
 
 void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
