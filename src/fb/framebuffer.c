@@ -104,12 +104,9 @@ void hgl_fb_hiz_cleared(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t 
         return;
     for (int ty = r.y0 / HGL_TILE_H; ty * HGL_TILE_H < r.y1; ty++)
         for (int tx = r.x0 / HGL_TILE_W; tx * HGL_TILE_W < r.x1; tx++) {
-            /* the tile, as far as it is in the framebuffer */
-            const int x0 = tx * HGL_TILE_W, y0 = ty * HGL_TILE_H;
-            const int x1 = x0 + HGL_TILE_W < fb->width ? x0 + HGL_TILE_W : fb->width;
-            const int y1 = y0 + HGL_TILE_H < fb->height ? y0 + HGL_TILE_H : fb->height;
-            const size_t b = (size_t)ty * (size_t)fb->tiles_x + (size_t)tx;
-            if (r.x0 <= x0 && r.y0 <= y0 && r.x1 >= x1 && r.y1 >= y1)
+            const int b = ty * fb->tiles_x + tx;
+            const struct hgl_rect t = hgl_fb_tile(fb, b);
+            if (r.x0 <= t.x0 && r.y0 <= t.y0 && r.x1 >= t.x1 && r.y1 >= t.y1)
                 fb->zmax[b] = value;
             else if (value > fb->zmax[b])
                 fb->zmax[b] = value;

@@ -48,6 +48,14 @@ struct hgl_rect {
     int x0, y0, x1, y1;
 };
 
+/* Tile b's pixels, as far as they are in the framebuffer. */
+static inline struct hgl_rect hgl_fb_tile(const struct hgl_framebuffer *fb, int b)
+{
+    const int x0 = b % fb->tiles_x * HGL_TILE_W, y0 = b / fb->tiles_x * HGL_TILE_H;
+    return (struct hgl_rect){x0, y0, x0 + HGL_TILE_W < fb->width ? x0 + HGL_TILE_W : fb->width,
+                             y0 + HGL_TILE_H < fb->height ? y0 + HGL_TILE_H : fb->height};
+}
+
 /* Every tile's zmax to the largest depth value: true whatever the buffer
  * holds. */
 void hgl_fb_hiz_reset(struct hgl_framebuffer *fb);
@@ -74,15 +82,22 @@ void hgl_fb_clear_depth(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t 
 void hgl_fb_clear_stencil(struct hgl_framebuffer *fb, struct hgl_rect r, uint8_t value,
                           uint8_t writemask);
 
-/* The depth value (2^bits - 1) * d, d clamped to [0, 1], rounded to
- * nearest (the truncation of a positive value + 0.5 is its floor). */
-static inline uint32_t hgl_fb_depth_value(const struct hgl_framebuffer *fb, double d)
+/* The depth value max * d (max = 2^bits - 1), d clamped to [0, 1], rounded
+ * to nearest (the truncation of a positive value + 0.5 is its floor); also
+ * the pixel loop's depth stage's (raster/kern_ref.h). */
+static inline uint32_t hgl_depth_stored(double d, uint32_t max)
 {
     if (!(d > 0.0)) /* also NaN */
         return 0;
     if (d >= 1.0)
-        return fb->depth_max;
-    return (uint32_t)(d * (double)fb->depth_max + 0.5);
+        return max;
+    return (uint32_t)(d * (double)max + 0.5);
+}
+
+/* The same for fb's depth buffer. */
+static inline uint32_t hgl_fb_depth_value(const struct hgl_framebuffer *fb, double d)
+{
+    return hgl_depth_stored(d, fb->depth_max);
 }
 
 #endif

@@ -328,18 +328,21 @@ AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, _
 {
     const int *tx = (const int *)(const void *)im->texels;
     const __m256i jm = _mm256_and_si256(j0, mh);
-    const int ilo = full ? extreme8(i0, false) : -1, imax = full ? extreme8(i0, true) : 0;
-    const int jlo = full ? extreme8(jm, false) : -1, jmax = full ? extreme8(jm, true) : 0;
-    if (full && jlo == jmax && ilo >= 0 && imax - ilo < 8 && ilo <= im->width - 9) {
-        const size_t w = (size_t)im->width;
-        const int *r0 = tx + (size_t)jlo * w + (size_t)ilo;
-        const int *r1 = tx + (size_t)(((unsigned)jlo + 1u) & ((unsigned)im->height - 1u)) * w + (size_t)ilo;
-        const __m256i rel = _mm256_sub_epi32(i0, _mm256_set1_epi32(ilo));
-        g[0] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)r0), rel);
-        g[1] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(r0 + 1)), rel);
-        g[2] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)r1), rel);
-        g[3] = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)(r1 + 1)), rel);
-        return;
+    if (full) {
+        const int ilo = extreme8(i0, false), imax = extreme8(i0, true);
+        const int jlo = extreme8(jm, false), jmax = extreme8(jm, true);
+        if (jlo == jmax && ilo >= 0 && imax - ilo < 8 && ilo <= im->width - 9) {
+            const size_t w = (size_t)im->width;
+            const int *r0 = tx + (size_t)jlo * w + (size_t)ilo;
+            const int *r1 = tx + (size_t)(((unsigned)jlo + 1u) & ((unsigned)im->height - 1u)) * w +
+                            (size_t)ilo;
+            const __m256i rel = _mm256_sub_epi32(i0, _mm256_set1_epi32(ilo));
+            const int *rows[4] = {r0, r0 + 1, r1, r1 + 1};
+            for (int k = 0; k < 4; k++)
+                g[k] = _mm256_permutevar8x32_epi32(
+                    _mm256_loadu_si256((const __m256i *)(const void *)rows[k]), rel);
+            return;
+        }
     }
     const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
     const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);

@@ -12,6 +12,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "fb/framebuffer.h"
 #include "fragment/texture.h"
 
 static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
@@ -27,14 +28,10 @@ static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
     return 2;
 }
 
-/* The stored value of window depth v. */
+/* The stored value of window depth v (d->dmax is d->max as a double). */
 static inline uint32_t hgl_ref_depth_of(const struct hgl_depth_args *d, double v)
 {
-    if (!(v > 0.0))
-        return 0;
-    if (v >= 1.0)
-        return d->max;
-    return (uint32_t)(v * d->dmax + 0.5);
+    return hgl_depth_stored(v, d->max);
 }
 
 static inline uint32_t hgl_ref_depth_value(const struct hgl_depth_args *d, int x)

@@ -66,12 +66,6 @@ static bool blinn_axis(const double v[3][3], const double iw[3], int k, double b
     return true;
 }
 
-/* Pixels whose centre x + 0.5 may lie in [lo, hi], clamped to [cmin, cmax).
- * lo and hi are vertex positions P/w, each P times a correctly rounded 1/w
- * (or a boundary, an integer): off from the exact value by at most
- * |P/w| 2^-52, so a margin of 1e-12 |value| + 1e-9 pixels
- * keeps every centre the exact triangle may hold.  (A triangle smaller than
- * a pixel between centres gets an empty span: nothing to draw.) */
 /* ceil v and floor v clamped to [lo, hi] (NaN: lo), without the C
  * library's ceil and floor (calls, before SSE4.1): outside the range the
  * bound, inside it v truncated to an int and moved by one where that
@@ -96,6 +90,12 @@ static inline int floor_within(double v, int lo, int hi)
     return i - (i > v);
 }
 
+/* Pixels whose centre x + 0.5 may lie in [lo, hi], clamped to [cmin, cmax).
+ * lo and hi are vertex positions P/w, each P times a correctly rounded 1/w
+ * (or a boundary, an integer): off from the exact value by at most
+ * |P/w| 2^-52, so a margin of 1e-12 |value| + 1e-9 pixels
+ * keeps every centre the exact triangle may hold.  (A triangle smaller than
+ * a pixel between centres gets an empty span: nothing to draw.) */
 static void pixel_span(double lo, double hi, int cmin, int cmax, int *p0, int *p1)
 {
     const double tl = 1e-12 * fabs(lo) + 1e-9, th = 1e-12 * fabs(hi) + 1e-9;

@@ -647,6 +647,11 @@ static inline struct hgl_rect rect_meet(struct hgl_rect a, struct hgl_rect b)
                              a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
 }
 
+static inline bool rect_same(struct hgl_rect a, struct hgl_rect b)
+{
+    return a.x0 == b.x0 && a.y0 == b.y0 && a.x1 == b.x1 && a.y1 == b.y1;
+}
+
 /* The values of f[0] px + (f[1] py + f[2]) at the pixel centres of r, as
  * the pixel loop computes them, lie between the least and the greatest of
  * their values at r's four corner pixels: each rounded operation is
@@ -759,13 +764,12 @@ static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *
         return true;
     if (fb->zscanned[b] || 2 * area < HGL_TILE_W * HGL_TILE_H)
         return false;
-    const int x0 = b % fb->tiles_x * HGL_TILE_W, y0 = b / fb->tiles_x * HGL_TILE_H;
-    const int x1 = x0 + HGL_TILE_W < fb->width ? x0 + HGL_TILE_W : fb->width;
-    const int y1 = y0 + HGL_TILE_H < fb->height ? y0 + HGL_TILE_H : fb->height;
+    const struct hgl_rect tile = hgl_fb_tile(fb, b);
     uint32_t mx = 0;
-    for (int y = y0; y < y1; y++) {
+    for (int y = tile.y0; y < tile.y1; y++) {
         uint32_t rlo, rhi;
-        K->zrange(fb->depth + (size_t)y * (size_t)fb->width + (size_t)x0, x1 - x0, &rlo, &rhi);
+        K->zrange(fb->depth + (size_t)y * (size_t)fb->width + (size_t)tile.x0, tile.x1 - tile.x0,
+                  &rlo, &rhi);
         mx = rhi > mx ? rhi : mx;
     }
     fb->zmax[b] = mx;
@@ -863,9 +867,7 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
                 if (hiz) /* (drawn below: a bound read off the buffer may be loose then) */
                     fb->zscanned[b] &= !st->depth_write;
                 uint32_t lo, hi;
-                if (lower && c == 3 && tr.x0 == tx && tr.y0 == ty &&
-                    tr.x1 == (tx + HGL_TILE_W < fb->width ? tx + HGL_TILE_W : fb->width) &&
-                    tr.y1 == (ty + HGL_TILE_H < fb->height ? ty + HGL_TILE_H : fb->height) &&
+                if (lower && c == 3 && rect_same(tr, hgl_fb_tile(fb, b)) &&
                     depth_range(st, fb, &p->tri, tr, &lo, &hi) && hi < fb->zmax[b]) {
                     fb->zmax[b] = hi; /* (the part is drawn below, with this run or the next) */
                     fb->zscanned[b] = 0;
