@@ -33,22 +33,7 @@ typedef long double ld;
 
 static struct hgl_raster_state make_state(int vx, int vy, int vw, int vh)
 {
-    struct hgl_raster_state st;
-    memset(&st, 0, sizeof st);
-    st.sx = vw * 0.5;
-    st.sy = vh * 0.5;
-    st.ox = vx + vw * 0.5;
-    st.oy = vy + vh * 0.5;
-    st.depth_scale = 0.5;
-    st.depth_offset = 0.5;
-    struct hgl_rect r = {vx < 0 ? 0 : vx, vy < 0 ? 0 : vy, vx + vw > FW ? FW : vx + vw,
-                         vy + vh > FH ? FH : vy + vh};
-    st.clip = r;
-    st.front_is_ccw = true;
-    st.depth_func = HGL_DEPTH_LESS;
-    st.depth_write = true;
-    st.color_mask = 15;
-    return st;
+    return rt_viewport_state(vx, vy, vw, vh, FW, FH);
 }
 
 /* +1 inside, -1 outside, 0 within EDGE_TOL of an edge. */

@@ -43,8 +43,6 @@ typedef long double ld;
 
 static struct hgl_raster_state make_state(struct rt_rng *rng, bool offset_viewport)
 {
-    struct hgl_raster_state st;
-    memset(&st, 0, sizeof st);
     int vx = 0, vy = 0, vw = FW, vh = FH;
     if (offset_viewport) {
         vx = (int)rt_int(rng, -40, 40);
@@ -52,17 +50,7 @@ static struct hgl_raster_state make_state(struct rt_rng *rng, bool offset_viewpo
         vw = (int)rt_int(rng, FW / 2, FW + 40);
         vh = (int)rt_int(rng, FH / 2, FH + 20);
     }
-    st.sx = vw * 0.5;
-    st.sy = vh * 0.5;
-    st.ox = vx + vw * 0.5;
-    st.oy = vy + vh * 0.5;
-    st.depth_scale = 0.5;
-    st.depth_offset = 0.5;
-    st.clip = (struct hgl_rect){vx < 0 ? 0 : vx, vy < 0 ? 0 : vy, vx + vw > FW ? FW : vx + vw,
-                                vy + vh > FH ? FH : vy + vh};
-    st.front_is_ccw = true;
-    st.depth_func = HGL_DEPTH_LESS;
-    st.color_mask = 15;
+    struct hgl_raster_state st = rt_viewport_state(vx, vy, vw, vh, FW, FH);
     st.flat = true;
     return st;
 }
