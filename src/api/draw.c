@@ -515,6 +515,11 @@ static bool bins_for_run(struct hgl_context *ctx)
     return true;
 }
 
+/* (not inline: emit_triangle, which calls it once a batch, runs once a
+ * triangle, and would save and restore registers for it each time) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static void flush_batch(struct draw_job *j)
 {
     struct hgl_context *ctx = j->ctx;

@@ -82,22 +82,23 @@ void hgl_fb_clear_depth(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t 
 void hgl_fb_clear_stencil(struct hgl_framebuffer *fb, struct hgl_rect r, uint8_t value,
                           uint8_t writemask);
 
-/* The depth value max * d (max = 2^bits - 1), d clamped to [0, 1], rounded
- * to nearest (the truncation of a positive value + 0.5 is its floor); also
- * the pixel loop's depth stage's (raster/kern_ref.h). */
-static inline uint32_t hgl_depth_stored(double d, uint32_t max)
+/* The depth value max * d (max = 2^bits - 1, dmax the same as a double), d
+ * clamped to [0, 1], rounded to nearest (the truncation of a positive value
+ * + 0.5 is its floor); also the pixel loop's depth stage's
+ * (raster/kern_ref.h, with dmax found once per triangle). */
+static inline uint32_t hgl_depth_stored(double d, uint32_t max, double dmax)
 {
     if (!(d > 0.0)) /* also NaN */
         return 0;
     if (d >= 1.0)
         return max;
-    return (uint32_t)(d * (double)max + 0.5);
+    return (uint32_t)(d * dmax + 0.5);
 }
 
 /* The same for fb's depth buffer. */
 static inline uint32_t hgl_fb_depth_value(const struct hgl_framebuffer *fb, double d)
 {
-    return hgl_depth_stored(d, fb->depth_max);
+    return hgl_depth_stored(d, fb->depth_max, (double)fb->depth_max);
 }
 
 #endif

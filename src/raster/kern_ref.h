@@ -31,7 +31,7 @@ static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
 /* The stored value of window depth v (d->dmax is d->max as a double). */
 static inline uint32_t hgl_ref_depth_of(const struct hgl_depth_args *d, double v)
 {
-    return hgl_depth_stored(v, d->max);
+    return hgl_depth_stored(v, d->max, d->dmax);
 }
 
 static inline uint32_t hgl_ref_depth_value(const struct hgl_depth_args *d, int x)
