@@ -159,6 +159,7 @@ void hgl_derive_raster_state(struct hgl_context *ctx, struct hgl_raster_state *s
     for (int k = 0; k < 4; k++)
         st->texenv_color[k] = ctx->texenv_color[k];
     st->tex_fastest = ctx->hint_perspective == GL_FASTEST;
+    st->tex_float = ctx->hint_perspective != GL_NICEST;
 
     st->fog = ctx->fog;
     st->fog_mode = ctx->fog_mode == GL_LINEAR ? HGL_FOG_LINEAR

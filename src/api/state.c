@@ -382,10 +382,12 @@ GLAPI void GLAPIENTRY glHint(GLenum target, GLenum mode)
     HGL_OUTSIDE_BEGIN_END(HGL_NOTHING);
     HGL_CHECK(mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE, GL_INVALID_ENUM,
               HGL_NOTHING);
-    /* GL_PERSPECTIVE_CORRECTION_HINT: GL_FASTEST interpolates texture
+    /* GL_PERSPECTIVE_CORRECTION_HINT: GL_NICEST is the exact path at every
+     * pixel.  GL_DONT_CARE (the default) and GL_FASTEST texture in single
+     * precision where the state allows it (src/raster/kern_ftex.h); other
+     * states GL_DONT_CARE keeps exact, and GL_FASTEST interpolates texture
      * coordinates linearly between exact points 8 pixels apart
-     * (src/raster/tri.c); GL_NICEST and GL_DONT_CARE are exact at every
-     * pixel.  GL_FOG_HINT GL_NICEST uses the true eye distance for fog,
+     * (src/raster/tri.c).  docs/accuracy.md has their errors.  GL_FOG_HINT GL_NICEST uses the true eye distance for fog,
      * otherwise |z_eye|, both per pixel.  The other hints are recorded; hgl
      * has no smooth points, lines or polygons for them to steer yet. */
     switch (target) {

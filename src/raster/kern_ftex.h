@@ -1,5 +1,5 @@
 /*
- * The single-precision textured stage of GL_FASTEST (kernels.h,
+ * The single-precision textured stage of GL_FASTEST and GL_DONT_CARE (kernels.h,
  * hgl_ftex_args), one pixel at a time in plain C: the reference every
  * implementation matches bit for bit.  The SIMD implementations compute
  * the same float operations in the same order for eight (AVX2) or four

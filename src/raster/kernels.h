@@ -3,7 +3,7 @@
  * once at run time: plain C (always present, the reference), SSE2 and AVX2
  * (x86 only; AVX2 when the CPU has it).  Every implementation performs the
  * same IEEE operations (double, and float in the texture stage of
- * GL_FASTEST) in the same order as the plain C one (no
+ * GL_FASTEST and GL_DONT_CARE) in the same order as the plain C one (no
  * fused multiply-adds: -ffp-contract=off, and no FMA instructions), so the
  * results are bit-identical whichever runs; tests/simd checks that.
  *
@@ -68,7 +68,7 @@ typedef void (*hgl_bilinear_fn)(const struct hgl_teximage *im, double s, double 
 typedef void (*hgl_trilinear_fn)(const struct hgl_teximage *a, const struct hgl_teximage *b,
                                  double s, double t, double f, double out[4]);
 
-/* The single-precision textured stage of GL_FASTEST (see kern_ftex.h): the
+/* The single-precision textured stage of GL_FASTEST and GL_DONT_CARE (kern_ftex.h): the
  * pixels with cov[i] == 1 among x0 .. x0 + n - 1 of one row (all in one
  * aligned group: x0 / HGL_CHUNK == (x0 + n - 1) / HGL_CHUNK), textured
  * from a 2D sampler whose levels all repeat and have power-of-two sides

@@ -127,6 +127,7 @@ struct hgl_raster_state {
     enum hgl_texenv texenv;
     double texenv_color[4];
     bool tex_fastest;            /* GL_PERSPECTIVE_CORRECTION_HINT is GL_FASTEST */
+    bool tex_float;              /* GL_FASTEST or GL_DONT_CARE: the float stage (kern_ftex.h) */
 
     bool fog;                    /* fog, after texturing (spec 3.9) */
     enum hgl_fog_mode fog_mode;

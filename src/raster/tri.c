@@ -327,11 +327,11 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     const bool dplanes = tri->test_depth_planes && !t->planes_in;
     const int nclip = t->planes_in ? 0 : tri->nclip;
     const bool planes = dplanes || nclip || st->polygon_stipple;
-    /* the single-precision texture stage of GL_FASTEST (kern_ftex.h): the
-     * states it computes, with nothing after texturing but the write, and
+    /* the single-precision texture stage of GL_FASTEST and GL_DONT_CARE
+     * (kern_ftex.h): the states it computes, with nothing after texturing but the write, and
      * the depth test (if any) already done by the depth stage */
     const struct hgl_sampler *sm = st->sampler;
-    const bool fk = tex && !ops && (!depth || zk) && st->tex_fastest && st->color_mask == 15u &&
+    const bool fk = tex && !ops && (!depth || zk) && st->tex_float && st->color_mask == 15u &&
                     sm->pot_repeat &&
                     (st->texenv == HGL_ENV_MODULATE
                          ? sm->base == HGL_BASE_RGBA || sm->base == HGL_BASE_RGB

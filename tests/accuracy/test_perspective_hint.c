@@ -1,10 +1,12 @@
 /*
- * The cost in accuracy of GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST.
+ * The cost in accuracy of GL_PERSPECTIVE_CORRECTION_HINT = GL_FASTEST and
+ * of the default, GL_DONT_CARE.
  *
- * hgl's GL_FASTEST textures this scene (GL_REPLACE of a repeating RGBA
- * texture of power-of-two size) in single precision (src/raster/kern_ftex.h);
- * other states interpolate texture coordinates linearly over screen-aligned
- * 8-pixel spans whose ends are exact (src/raster/tri.c).
+ * Both texture this scene (GL_REPLACE of a repeating RGBA texture of
+ * power-of-two size) in single precision (src/raster/kern_ftex.h).  Other
+ * states (GL_DECAL here) GL_FASTEST interpolates linearly over
+ * screen-aligned 8-pixel spans whose ends are exact (src/raster/tri.c);
+ * GL_DONT_CARE takes them on the exact path, so its image is GL_NICEST's.
  * Against GL_NICEST (exact at every pixel) on a receding, rolled floor (the
  * hard case for the spans: depth varies along them), this test measures and bounds the error in the
  * texture coordinates themselves, with a texture that encodes them: the
@@ -23,6 +25,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define W 256
 #define H 192
@@ -31,8 +34,8 @@
 #define MIN_PSNR 50.0
 
 /* filter GL_LINEAR_MIPMAP_LINEAR: mipmapped noise (below), GL_MODULATE
- * of smooth vertex colors. */
-static void render_scene(GLenum hint, GLenum filter, int facing, unsigned char *out)
+ * of smooth vertex colors; otherwise GL_REPLACE, or env if it is not 0. */
+static void render_env(GLenum hint, GLenum filter, int facing, GLenum env, unsigned char *out)
 {
     const int mip = filter == GL_LINEAR_MIPMAP_LINEAR;
     static unsigned char buf[W * H * 4];
@@ -69,7 +72,7 @@ static void render_scene(GLenum hint, GLenum filter, int facing, unsigned char *
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, TEX, TEX, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mip ? GL_LINEAR : (GLint)filter);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mip ? GL_MODULATE : GL_REPLACE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env ? (GLint)env : mip ? GL_MODULATE : GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
     glClearColor(0, 0, 0, 0);
@@ -131,17 +134,29 @@ static void render_scene(GLenum hint, GLenum filter, int facing, unsigned char *
     OSMesaDestroyContext(c);
 }
 
+static void render_scene(GLenum hint, GLenum filter, int facing, unsigned char *out)
+{
+    render_env(hint, filter, facing, 0, out);
+}
+
 static void render(GLenum hint, GLenum filter, unsigned char *out)
 {
     render_scene(hint, filter, 0, out);
 }
 
-static void test_fastest_texel_error(void **state)
+static const char *hint_name(GLenum hint)
 {
-    (void)state;
+    return hint == GL_FASTEST ? "GL_FASTEST" : hint == GL_DONT_CARE ? "GL_DONT_CARE" : "GL_NICEST";
+}
+
+/* The floor, GL_NEAREST, under hint and the texture environment env (whose
+ * result is the texel: GL_REPLACE, or GL_DECAL of an opaque texture): the
+ * texel fetched at most MAX_TEXEL_ERR from GL_NICEST's, the exact one. */
+static void check_texel_error(GLenum hint, GLenum env)
+{
     static unsigned char nicest[W * H * 4], fastest[W * H * 4];
-    render(GL_NICEST, GL_NEAREST, nicest);
-    render(GL_FASTEST, GL_NEAREST, fastest);
+    render_env(GL_NICEST, GL_NEAREST, 0, env, nicest);
+    render_env(hint, GL_NEAREST, 0, env, fastest);
     int covered = 0, exact = 0, worst = 0;
     for (int p = 0; p < W * H; p++) {
         if (nicest[4 * p + 2] != 128)
@@ -156,11 +171,19 @@ static void test_fastest_texel_error(void **state)
         exact += d == 0;
         worst = d > worst ? d : worst;
     }
-    printf("GL_FASTEST, NEAREST: %d floor pixels, %d fetch the exact texel (%.2f%%), "
+    printf("%s, NEAREST, %s: %d floor pixels, %d fetch the exact texel (%.2f%%), "
            "worst texel error %d\n",
-           covered, exact, 100.0 * exact / covered, worst);
+           hint_name(hint), env == GL_DECAL ? "DECAL" : "REPLACE", covered, exact,
+           100.0 * exact / covered, worst);
     assert_true(covered > W * H / 3);
     assert_true(worst <= MAX_TEXEL_ERR);
+}
+
+static void test_fastest_texel_error(void **state)
+{
+    (void)state;
+    check_texel_error(GL_FASTEST, GL_REPLACE); /* the float stage */
+    check_texel_error(GL_FASTEST, GL_DECAL);   /* the 8-pixel spans */
 }
 
 /* The two images' difference: PSNR, channels off by more than 1, the
@@ -185,17 +208,23 @@ static struct diff compare(const unsigned char *a, const unsigned char *b)
     return r;
 }
 
+static void check_psnr(GLenum hint)
+{
+    static unsigned char nicest[W * H * 4], fastest[W * H * 4];
+    render(GL_NICEST, GL_LINEAR, nicest);
+    render(hint, GL_LINEAR, fastest);
+    const struct diff d = compare(nicest, fastest);
+    printf("%s, LINEAR: PSNR %.1f dB against GL_NICEST, %.2f%% of channels off by more "
+           "than 1\n",
+           hint_name(hint), d.psnr, 100.0 * d.off / (W * H * 4));
+    assert_true(d.drawn > W * H);
+    assert_true(d.psnr > MIN_PSNR);
+}
+
 static void test_fastest_psnr(void **state)
 {
     (void)state;
-    static unsigned char nicest[W * H * 4], fastest[W * H * 4];
-    render(GL_NICEST, GL_LINEAR, nicest);
-    render(GL_FASTEST, GL_LINEAR, fastest);
-    const struct diff d = compare(nicest, fastest);
-    printf("GL_FASTEST, LINEAR: PSNR %.1f dB against GL_NICEST, %.2f%% of channels off by more "
-           "than 1\n",
-           d.psnr, 100.0 * d.off / (W * H * 4));
-    assert_true(d.psnr > MIN_PSNR);
+    check_psnr(GL_FASTEST);
 }
 
 /* Trilinear filtering of a mipmapped texture, modulated by smooth colors
@@ -206,15 +235,15 @@ static void test_fastest_psnr(void **state)
 #define MIN_TRILINEAR_PSNR 55.0
 /* GL_NICEST against GL_FASTEST of a trilinear scene (render_scene), held
  * to MIN_TRILINEAR_PSNR and MAX_TRILINEAR_ERR; what is printed names it. */
-static void check_trilinear(int facing, const char *what)
+static void check_trilinear(GLenum hint, int facing, const char *what)
 {
     static unsigned char nicest[W * H * 4], fastest[W * H * 4];
     render_scene(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, facing, nicest);
-    render_scene(GL_FASTEST, GL_LINEAR_MIPMAP_LINEAR, facing, fastest);
+    render_scene(hint, GL_LINEAR_MIPMAP_LINEAR, facing, fastest);
     const struct diff d = compare(nicest, fastest);
-    printf("GL_FASTEST, %sLINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
+    printf("%s, %sLINEAR_MIPMAP_LINEAR, MODULATE: PSNR %.1f dB against GL_NICEST, "
            "%.3f%% of channels off by more than 1, worst %d\n",
-           what, d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
+           hint_name(hint), what, d.psnr, 100.0 * d.off / (W * H * 4), d.worst);
     assert_true(d.drawn > W * H);
     assert_true(d.psnr > MIN_TRILINEAR_PSNR);
     assert_true(d.worst <= MAX_TRILINEAR_ERR);
@@ -223,7 +252,7 @@ static void check_trilinear(int facing, const char *what)
 static void test_fastest_trilinear(void **state)
 {
     (void)state;
-    check_trilinear(0, "");
+    check_trilinear(GL_FASTEST, 0, "");
 }
 
 /* The same for triangles of constant w, where the float stage takes s/q,
@@ -232,7 +261,31 @@ static void test_fastest_trilinear(void **state)
 static void test_fastest_facing(void **state)
 {
     (void)state;
-    check_trilinear(1, "facing triangles (constant w), ");
+    check_trilinear(GL_FASTEST, 1, "facing triangles (constant w), ");
+}
+
+/* The default, GL_DONT_CARE: the float stage where it applies, held to the
+ * bounds GL_FASTEST is held to, and the exact path elsewhere (no spans), so
+ * GL_DECAL's image is GL_NICEST's byte for byte.  That it is the float
+ * stage that ran shows in its image differing from GL_NICEST's. */
+static void test_dont_care(void **state)
+{
+    (void)state;
+    check_texel_error(GL_DONT_CARE, GL_REPLACE);
+    check_psnr(GL_DONT_CARE);
+    check_trilinear(GL_DONT_CARE, 0, "");
+    check_trilinear(GL_DONT_CARE, 1, "facing triangles (constant w), ");
+
+    static unsigned char nicest[W * H * 4], dont_care[W * H * 4];
+    render_scene(GL_NICEST, GL_LINEAR_MIPMAP_LINEAR, 0, nicest);
+    render_scene(GL_DONT_CARE, GL_LINEAR_MIPMAP_LINEAR, 0, dont_care);
+    assert_true(memcmp(nicest, dont_care, sizeof nicest) != 0);
+    for (int k = 0; k < 2; k++) {
+        const GLenum filter = k ? GL_LINEAR : GL_NEAREST;
+        render_env(GL_NICEST, filter, 0, GL_DECAL, nicest);
+        render_env(GL_DONT_CARE, filter, 0, GL_DECAL, dont_care);
+        assert_memory_equal(nicest, dont_care, sizeof nicest);
+    }
 }
 
 int main(void)
@@ -242,6 +295,7 @@ int main(void)
         cmocka_unit_test(test_fastest_psnr),
         cmocka_unit_test(test_fastest_trilinear),
         cmocka_unit_test(test_fastest_facing),
+        cmocka_unit_test(test_dont_care),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

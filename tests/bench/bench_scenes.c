@@ -2,7 +2,7 @@
  * hgl's benchmark scenes, built twice: against hgl and against Mesa's
  * libOSMesa (llvmpipe or softpipe by GALLIUM_DRIVER), from this one source.
  *
- *   bench --scene NAME [--frames N] [--out FILE.rgba] [--hint nicest|fastest]
+ *   bench --scene NAME [--frames N] [--out FILE.rgba] [--hint nicest|fastest|default]
  *         [--filter nearest|linear|mipmap] [--data DIR]
  *
  * Prints one line "frame_ms: t1 t2 ..." (each frame: clear, draw, glFinish;
@@ -261,7 +261,10 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--frames")) frames = atoi(argv[i + 1]);
         else if (!strcmp(argv[i], "--out")) out = argv[i + 1];
         else if (!strcmp(argv[i], "--data")) data = argv[i + 1];
-        else if (!strcmp(argv[i], "--hint")) hint = !strcmp(argv[i + 1], "fastest") ? GL_FASTEST : GL_NICEST;
+        else if (!strcmp(argv[i], "--hint"))
+            hint = !strcmp(argv[i + 1], "fastest")   ? GL_FASTEST
+                   : !strcmp(argv[i + 1], "default") ? 0 /* no glHint: the context's own */
+                                                     : GL_NICEST;
         else if (!strcmp(argv[i], "--filter"))
             min_filter = !strcmp(argv[i + 1], "nearest") ? GL_NEAREST
                          : !strcmp(argv[i + 1], "linear") ? GL_LINEAR
@@ -277,7 +280,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench: no context\n");
         return 1;
     }
-    glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
+    if (hint)
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, hint);
     glEnable(GL_DEPTH_TEST);
     if (!strcmp(scene, "small_tris")) {
         setup_random_triangles(200000, 6.0f);

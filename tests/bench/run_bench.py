@@ -139,6 +139,7 @@ def main():
             continue
         ref = read_rgba(ref_path)
         settings = [("hgl", "nicest", {}, [])]
+        settings.append(("hgl", "default", {}, ["--hint", "default"]))
         settings.append(("hgl", "fastest", {}, ["--hint", "fastest"]))
         if scene in TEXTURED:
             settings.append(("hgl", "linear", {}, ["--filter", "linear"]))

@@ -21,10 +21,14 @@
  * floor(v) mod 256), u = 256 s, v = 256 t.  Pixels whose exact u or v lies
  * within BOUNDARY_MARGIN of an integer are not judged: there the texel
  * depends on the last bits of arithmetic, which the spec leaves to the
- * implementation.  hgl works in double (src/raster/tri.c) and the test
- * holds it to that: 1e-3 texel is orders of magnitude above double
- * rounding even at the horizon, where one pixel spans thousands of texels
- * (a float implementation would need a wider margin there).  Every other
+ * implementation.  Every scene is drawn twice: under GL_NICEST, where hgl
+ * works in double (src/raster/tri.c), and under the default hint,
+ * GL_DONT_CARE, where this state (GL_REPLACE of an RGBA texture that
+ * repeats) goes through the single-precision stage (src/raster/kern_ftex.h),
+ * which re-bases the texture planes in double every 64 pixels.  Both are
+ * held to the same margin: 1e-3 texel is orders of magnitude above double
+ * rounding even at the horizon, where one pixel spans thousands of texels,
+ * and a float stage that did not re-base would fail it there.  Every other
  * covered pixel must match exactly.  Coverage is judged at the pixel centre and at four points
  * COVER_EPS pixels around it; a pixel is "ambiguous" (not judged for
  * coverage) when they disagree.
@@ -65,6 +69,15 @@ struct scene {
                               * with S = sa . P, T = ta . P, Q = qa . P; the
                               * fragment's are S/Q, T/Q */
 };
+
+/* GL_PERSPECTIVE_CORRECTION_HINT for draw_scene: each test runs under both */
+static const GLenum hints[2] = {GL_NICEST, GL_DONT_CARE};
+static GLenum g_hint;
+
+static const char *hint_name(void)
+{
+    return g_hint == GL_NICEST ? "GL_NICEST" : "GL_DONT_CARE";
+}
 
 static bool projective(const struct scene *sc)
 {
@@ -217,6 +230,7 @@ static void draw_scene(const struct scene *sc)
     glLoadIdentity();
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glHint(GL_PERSPECTIVE_CORRECTION_HINT, g_hint);
     glColor4f(1, 1, 1, 1);
     glBegin(GL_QUADS);
     for (int i = 0; i < 4; i++) {
@@ -298,7 +312,7 @@ static long near_clipped(const struct scene *sc, const struct plane *pl)
     return n;
 }
 
-static void check_texels(const struct scene *sc)
+static void check_texels_hint(const struct scene *sc)
 {
     struct glctx *c = glctx_new(W, H);
     load_coord_texture();
@@ -318,16 +332,16 @@ static void check_texels(const struct scene *sc)
                     continue;
             } else if (cov < 0) {
                 if (drawn || p[0] || p[1] || p[2])
-                    fail_msg("%s: pixel (%d, %d) is outside the plane's visible part but holds "
+                    fail_msg("%s (%s): pixel (%d, %d) is outside the plane's visible part but holds "
                              "(%u %u %u %u)",
-                             sc->name, x, y, p[0], p[1], p[2], p[3]);
+                             sc->name, hint_name(), x, y, p[0], p[1], p[2], p[3]);
                 continue;
             } else {
                 covered++;
                 if (!drawn)
-                    fail_msg("%s: pixel (%d, %d) is covered by the plane but was not drawn "
+                    fail_msg("%s (%s): pixel (%d, %d) is covered by the plane but was not drawn "
                              "(%u %u %u %u)",
-                             sc->name, x, y, p[0], p[1], p[2], p[3]);
+                             sc->name, hint_name(), x, y, p[0], p[1], p[2], p[3]);
             }
             double P[3];
             if (!hit(sc, &pl, px, py, P))
@@ -348,17 +362,26 @@ static void check_texels(const struct scene *sc)
             const unsigned i = wrap256(u), j = wrap256(v);
             checked++;
             if (p[0] != i || p[1] != j || p[2] != coord_check(i, j))
-                fail_msg("%s: pixel (%d, %d): exact (u, v) = (%.6f, %.6f) is texel (%u, %u), "
+                fail_msg("%s (%s): pixel (%d, %d): exact (u, v) = (%.6f, %.6f) is texel (%u, %u), "
                          "hgl fetched (%u, %u) (check %u, want %u)",
-                         sc->name, x, y, u, v, i, j, p[0], p[1], p[2], coord_check(i, j));
+                         sc->name, hint_name(), x, y, u, v, i, j, p[0], p[1], p[2], coord_check(i, j));
         }
-    print_message("%s: %ld covered pixels, %ld texels checked exactly, %ld within %g texel of a "
-                  "boundary, %ld coverage-ambiguous\n",
-                  sc->name, covered, checked, near_boundary, BOUNDARY_MARGIN, ambiguous);
+    print_message("%s, %s: %ld covered pixels, %ld texels checked exactly, %ld within %g texel "
+                  "of a boundary, %ld coverage-ambiguous\n",
+                  sc->name, hint_name(), covered, checked, near_boundary, BOUNDARY_MARGIN,
+                  ambiguous);
     /* The scene must exercise something. */
     assert_true(covered > W * H / 8);
     assert_true(checked > covered * 9 / 10);
     glctx_free(c);
+}
+
+static void check_texels(const struct scene *sc)
+{
+    for (int h = 0; h < 2; h++) {
+        g_hint = hints[h];
+        check_texels_hint(sc);
+    }
 }
 
 static void test_floor(void **state)
@@ -436,7 +459,7 @@ struct lodcfg {
     double min_lod, max_lod; /* GL_TEXTURE_MIN_LOD / MAX_LOD (float-exact) */
 };
 
-static void check_lod(const struct scene *sc, const struct lodcfg *cfg)
+static void check_lod_hint(const struct scene *sc, const struct lodcfg *cfg)
 {
     struct glctx *c = glctx_new(W, H);
     const GLenum tg = cfg->target;
@@ -492,9 +515,10 @@ static void check_lod(const struct scene *sc, const struct lodcfg *cfg)
                         if (memcmp(pix, ck, 4) == 0)
                             got_lv = k;
                     }
-                    fail_msg("%s, base %d, q %d, lod [%g, %g]: pixel (%d, %d): rho %.9g, lambda "
+                    fail_msg("%s (%s), base %d, q %d, lod [%g, %g]: pixel (%d, %d): rho %.9g, lambda "
                              "%.9g: want level %d, got level %d (%u %u %u %u)",
-                             sc->name, b, q, cfg->min_lod, cfg->max_lod, x, y, rho, lambda, lv,
+                             sc->name, hint_name(), b, q, cfg->min_lod, cfg->max_lod, x, y, rho,
+                             lambda, lv,
                              got_lv, pix[0], pix[1], pix[2], pix[3]);
                 }
             } else { /* GL_LINEAR_MIPMAP_LINEAR */
@@ -513,16 +537,16 @@ static void check_lod(const struct scene *sc, const struct lodcfg *cfg)
                 for (int ch = 0; ch < 4; ch++) {
                     const double want = ((1.0 - f) * c1[ch] + f * c2[ch]) / 255.0;
                     if (!ref_unorm8_ok(want, 1e-6, pix[ch]))
-                        fail_msg("%s LINEAR_MIPMAP_LINEAR, base %d, q %d: pixel (%d, %d): lambda "
+                        fail_msg("%s (%s) LINEAR_MIPMAP_LINEAR, base %d, q %d: pixel (%d, %d): lambda "
                                  "%.9g (levels %d, %d, f %.6f): channel %d is %u, want %.4f",
-                                 sc->name, b, q, x, y, lambda, d1, d2, f, ch, pix[ch],
+                                 sc->name, hint_name(), b, q, x, y, lambda, d1, d2, f, ch, pix[ch],
                                  want * 255.0);
                 }
             }
         }
-    print_message("%s, %s %s, base %d, max level %d, lod [%g, %g]: %ld pixels checked, %ld "
+    print_message("%s, %s, %s %s, base %d, max level %d, lod [%g, %g]: %ld pixels checked, %ld "
                   "within %g of a level switch, %ld levels seen\n",
-                  sc->name, tg == GL_TEXTURE_1D ? "1D" : "2D",
+                  sc->name, hint_name(), tg == GL_TEXTURE_1D ? "1D" : "2D",
                   cfg->min_filter == GL_NEAREST_MIPMAP_NEAREST ? "NEAREST_MIPMAP_NEAREST"
                                                                : "LINEAR_MIPMAP_LINEAR",
                   b, cfg->max_level, cfg->min_lod, cfg->max_lod, checked, margin, LOD_MARGIN, levels_seen);
@@ -530,6 +554,14 @@ static void check_lod(const struct scene *sc, const struct lodcfg *cfg)
     if (cfg->min_filter == GL_NEAREST_MIPMAP_NEAREST)
         assert_true(levels_seen >= 3);
     glctx_free(c);
+}
+
+static void check_lod(const struct scene *sc, const struct lodcfg *cfg)
+{
+    for (int h = 0; h < 2; h++) {
+        g_hint = hints[h];
+        check_lod_hint(sc, cfg);
+    }
 }
 
 static void test_lod_floor(void **state)
