@@ -78,6 +78,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value)
     struct hgl_rect r = hgl_clear_rect(ctx);
     if (!fb->color || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
+    hgl_resolve(ctx, HGL_PEND_COLOR);
     float *a = accum_buffer(ctx);
     if (!a)
         return;

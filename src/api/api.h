@@ -109,4 +109,9 @@ struct hgl_texture *hgl_texture_by_name(struct hgl_context *ctx, int target_inde
 /* The window-space pixel rectangle glClear writes. */
 struct hgl_rect hgl_clear_rect(struct hgl_context *ctx);
 
+/* Write the deferred clears (fb/framebuffer.h, pending) of the buffers in
+ * bits (HGL_PEND_*) everywhere, with the pool's threads: before anything
+ * but the triangle rasterizer reads or writes those buffers. */
+void hgl_resolve(struct hgl_context *ctx, unsigned bits);
+
 #endif

@@ -527,6 +527,7 @@ static void flush_batch(struct draw_job *j)
     if (j->ntris == 0)
         return;
     struct hgl_pool *pl = pool(ctx);
+    hgl_fb_settle(&ctx->fb); /* (so that a batch after every tile is drawn into checks none) */
     if (pl && !small_batch(j) && bins_for_run(ctx)) {
         hgl_pool_run(pl, raster_job, j);
     } else {

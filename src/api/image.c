@@ -57,6 +57,7 @@ GLAPI hgl_status GLAPIENTRY hglWriteDepthBuffer(const char *path)
     const struct hgl_framebuffer *fb = &ctx->fb;
     if (!fb->depth)
         return fail(HGL_ERROR_NO_CONTEXT, "the current context has no depth buffer");
+    hgl_resolve(ctx, HGL_PEND_DEPTH);
     size_t n = (size_t)fb->width * (size_t)fb->height;
     float *d = malloc(n * sizeof *d);
     if (!d)

@@ -91,6 +91,7 @@ static void transfer(struct hgl_context *ctx, bool to_client)
 
 void hgl_flush_to_client(struct hgl_context *ctx)
 {
+    hgl_resolve(ctx, HGL_PEND_COLOR); /* (hglWriteColorBuffer reads the buffer after this) */
     transfer(ctx, true);
     ctx->color_unflushed = false;
 }
@@ -190,8 +191,10 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
     ctx->user_buffer = buffer;
     ctx->user_width = width;
     ctx->user_height = height;
-    if (!keep)
+    if (!keep) {
+        hgl_resolve(ctx, HGL_PEND_COLOR); /* (read in over whatever a clear left to do) */
         transfer(ctx, false);
+    }
     ctx->color_unflushed = keep;
     if (!ctx->viewport_set) {
         /* The first binding sizes the viewport and the scissor box. */
@@ -261,8 +264,12 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, G
     *width = c->gl.fb.width;
     *height = c->gl.fb.height;
     *bytesPerValue = (GLint)sizeof(uint32_t);
+    /* The application may now read and write the buffer itself: behind the
+     * tiles' bounds, and where a deferred clear would not be seen. */
+    hgl_resolve(&c->gl, HGL_PEND_DEPTH);
     *buffer = c->gl.fb.depth;
-    c->gl.fb.hiz_off = true; /* (the application may now write it behind the tiles' bounds) */
+    c->gl.fb.hiz_off = true;
+    c->gl.fb.defer_off = true;
     return GL_TRUE;
 }
 

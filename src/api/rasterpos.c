@@ -151,6 +151,7 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
     if (ctx->render_mode != GL_RENDER)
         hgl_select_feedback_raster(ctx, GL_BITMAP_TOKEN); /* and no fragments */
     else if (bitmap && width > 0 && height > 0 && ctx->fb.color) {
+        hgl_resolve(ctx, HGL_PEND_ALL);
         struct hgl_raster_state st;
         rect_state(ctx, &st);
         const struct hgl_pixelstore *ps = &ctx->unpack;
@@ -261,6 +262,7 @@ static void draw_rect(struct hgl_context *ctx, enum rect_kind kind, int w, int h
 {
     if (!ctx->raster_valid || !ctx->fb.color)
         return;
+    hgl_resolve(ctx, HGL_PEND_ALL);
     struct hgl_raster_state st;
     rect_state(ctx, &st);
     for (int j = 0; j < h; j++) {
@@ -402,6 +404,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     }
     if (!ctx->raster_valid || width == 0 || height == 0 || !ctx->fb.color)
         return;
+    hgl_resolve(ctx, HGL_PEND_ALL); /* (read, then drawn) */
     size_t n = (size_t)width * (size_t)height;
     /* Read the whole source first: source and destination may overlap.
      * Pixels outside the window read as 0 (GL leaves them undefined). */

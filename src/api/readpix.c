@@ -66,6 +66,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
               HGL_NOTHING);
     if (width == 0 || height == 0 || !ctx->fb.color)
         return;
+    hgl_resolve(ctx, depth ? HGL_PEND_DEPTH : stencil ? HGL_PEND_STENCIL : HGL_PEND_COLOR);
 
     struct hgl_pixel_layout l = hgl_pixel_layout(&ctx->pack, nc, type, width);
     uint8_t *base = (uint8_t *)pixels + l.skip;

@@ -174,6 +174,32 @@ static void clear_job(void *arg, int index, int count)
     }
 }
 
+struct resolve_job {
+    struct hgl_framebuffer *fb;
+    unsigned bits;
+};
+
+static void resolve_job(void *arg, int index, int count)
+{
+    const struct resolve_job *j = arg;
+    const int n = j->fb->tiles_x * j->fb->tiles_y;
+    for (int b = index; b < n; b += count)
+        hgl_fb_resolve_tile(j->fb, b, j->bits);
+}
+
+void hgl_resolve(struct hgl_context *ctx, unsigned bits)
+{
+    struct hgl_framebuffer *fb = &ctx->fb;
+    if (!(fb->pend_any & bits))
+        return;
+    struct resolve_job j = {fb, bits};
+    if ((int64_t)fb->width * fb->height >= CLEAR_PARALLEL_MIN)
+        hgl_pool_run(hgl_pool_get(&ctx->pool, &ctx->pool_threads), resolve_job, &j);
+    else
+        resolve_job(&j, 0, 1);
+    fb->pend_any &= ~bits;
+}
+
 GLAPI void GLAPIENTRY glClear(GLbitfield mask)
 {
     HGL_GET_CONTEXT(HGL_NOTHING);
@@ -205,6 +231,25 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         j.s_mask = (uint8_t)ctx->stencil_writemask;
     }
     const struct hgl_rect r = j.r;
+    /* A buffer cleared whole, every channel or bit of it, is cleared by
+     * deferring (fb/framebuffer.h); the others are written now, over
+     * their own deferred clears written first. */
+    struct hgl_framebuffer *fb = &ctx->fb;
+    unsigned defer = 0;
+    if (!fb->defer_off && fb->color && r.x0 == 0 && r.y0 == 0 && r.x1 == fb->width &&
+        r.y1 == fb->height) {
+        if (j.color && (j.color_mask | (fb->no_alpha ? 8u : 0u)) == 15u)
+            defer |= HGL_PEND_COLOR;
+        if (j.depth && fb->depth)
+            defer |= HGL_PEND_DEPTH;
+        if (j.stencil && j.s_mask == 0xffu && fb->stencil)
+            defer |= HGL_PEND_STENCIL;
+    }
+    j.color = j.color && !(defer & HGL_PEND_COLOR);
+    j.depth = j.depth && !(defer & HGL_PEND_DEPTH);
+    j.stencil = j.stencil && !(defer & HGL_PEND_STENCIL);
+    hgl_resolve(ctx, (j.color ? HGL_PEND_COLOR : 0u) | (j.depth ? HGL_PEND_DEPTH : 0u) |
+                         (j.stencil ? HGL_PEND_STENCIL : 0u));
     const bool big = r.x0 < r.x1 && r.y0 < r.y1 &&
                      (int64_t)(r.x1 - r.x0) * (r.y1 - r.y0) >= CLEAR_PARALLEL_MIN;
     if ((j.color || j.depth || j.stencil) && big)
@@ -212,7 +257,12 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
     else
         clear_rows(&j, r);
     if (j.depth)
-        hgl_fb_hiz_cleared(&ctx->fb, r, j.z);
+        hgl_fb_hiz_cleared(fb, r, j.z);
+    if (defer) {
+        const uint8_t rgba[4] = {j.rgba[0], j.rgba[1], j.rgba[2], fb->no_alpha ? 255 : j.rgba[3]};
+        hgl_fb_defer_clear(fb, defer, rgba, hgl_fb_depth_value(fb, ctx->clear_depth),
+                           (uint8_t)ctx->clear_stencil);
+    }
     if (mask & GL_ACCUM_BUFFER_BIT) /* nothing without one, as for any buffer */
         hgl_clear_accum(ctx, r);
 }

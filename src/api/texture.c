@@ -534,6 +534,7 @@ GLAPI void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset,
 static void copy_from_fb(struct hgl_context *ctx, struct hgl_texture_level *l, int dims, int x0,
                          int y0, GLint x, GLint y, GLsizei w, GLsizei h)
 {
+    hgl_resolve(ctx, HGL_PEND_COLOR);
     const struct hgl_framebuffer *fb = &ctx->fb;
     int yb = dims == 1 ? 0 : l->border;
     for (GLsizei j = 0; j < h; j++)

@@ -38,13 +38,15 @@ bool hgl_fb_resize(struct hgl_framebuffer *fb, int width, int height)
     const int tx = (width + HGL_TILE_W - 1) / HGL_TILE_W, ty = (height + HGL_TILE_H - 1) / HGL_TILE_H;
     uint32_t *zmax = depth ? malloc((size_t)tx * (size_t)ty * sizeof *zmax) : NULL;
     uint8_t *zscanned = depth ? malloc((size_t)tx * (size_t)ty) : NULL;
-    if (!color || (fb->depth_bits > 0 && (!depth || !zmax || !zscanned)) ||
+    uint8_t *pending = calloc((size_t)tx * (size_t)ty, 1);
+    if (!color || !pending || (fb->depth_bits > 0 && (!depth || !zmax || !zscanned)) ||
         (fb->stencil_bits > 0 && !stencil)) {
         free(color);
         free(depth);
         free(stencil);
         free(zmax);
         free(zscanned);
+        free(pending);
         return false;
     }
     memset(color, 0, n * 4);
@@ -60,11 +62,14 @@ bool hgl_fb_resize(struct hgl_framebuffer *fb, int width, int height)
     free(fb->stencil);
     free(fb->zmax);
     free(fb->zscanned);
+    free(fb->pending);
     fb->color = color;
     fb->depth = depth;
     fb->stencil = stencil;
     fb->zmax = zmax;
     fb->zscanned = zscanned;
+    fb->pending = pending;
+    fb->pend_any = 0;
     fb->tiles_x = tx;
     fb->tiles_y = ty;
     fb->width = width;
@@ -80,11 +85,14 @@ void hgl_fb_free(struct hgl_framebuffer *fb)
     free(fb->stencil);
     free(fb->zmax);
     free(fb->zscanned);
+    free(fb->pending);
     fb->color = NULL;
     fb->depth = NULL;
     fb->stencil = NULL;
     fb->zmax = NULL;
     fb->zscanned = NULL;
+    fb->pending = NULL;
+    fb->pend_any = 0;
     fb->width = fb->height = 0;
 }
 
@@ -177,4 +185,67 @@ void hgl_fb_clear_stencil(struct hgl_framebuffer *fb, struct hgl_rect r, uint8_t
         for (int x = r.x0; x < r.x1; x++, p++)
             *p = (uint8_t)((*p & ~writemask) | (value & writemask));
     }
+}
+
+void hgl_fb_defer_clear(struct hgl_framebuffer *fb, unsigned bits, const uint8_t rgba[4],
+                        uint32_t z, uint8_t s)
+{
+    if (!fb->color)
+        return;
+    if (!fb->depth)
+        bits &= ~HGL_PEND_DEPTH;
+    if (!fb->stencil)
+        bits &= ~HGL_PEND_STENCIL;
+    if (bits & HGL_PEND_COLOR)
+        memcpy(fb->pend_rgba, rgba, 4);
+    if (bits & HGL_PEND_DEPTH)
+        fb->pend_z = z;
+    if (bits & HGL_PEND_STENCIL)
+        fb->pend_s = s;
+    const int n = fb->tiles_x * fb->tiles_y;
+    for (int b = 0; b < n; b++)
+        fb->pending[b] |= (uint8_t)bits;
+    fb->pend_any |= bits;
+    if (bits & HGL_PEND_DEPTH)
+        for (int b = 0; b < n; b++) {
+            fb->zmax[b] = z;
+            fb->zscanned[b] = 1; /* (the bound is every value: nothing to read) */
+        }
+}
+
+void hgl_fb_resolve_tile_bits(struct hgl_framebuffer *fb, int b, unsigned bits)
+{
+    const unsigned p = fb->pending[b] & bits;
+    const struct hgl_rect t = hgl_fb_tile(fb, b);
+    fb->pending[b] = (uint8_t)(fb->pending[b] & ~p);
+    if (p & HGL_PEND_COLOR)
+        hgl_fb_clear_color(fb, t, fb->pend_rgba, 15u);
+    if (p & HGL_PEND_DEPTH)
+        hgl_fb_clear_depth(fb, t, fb->pend_z);
+    if (p & HGL_PEND_STENCIL)
+        hgl_fb_clear_stencil(fb, t, fb->pend_s, 0xffu);
+}
+
+void hgl_fb_resolve_tiles(struct hgl_framebuffer *fb, int b0, int b1, unsigned bits)
+{
+    for (int b = b0; b < b1; b++)
+        hgl_fb_resolve_tile(fb, b, bits);
+}
+
+void hgl_fb_resolve(struct hgl_framebuffer *fb, unsigned bits)
+{
+    if (!(fb->pend_any & bits))
+        return;
+    hgl_fb_resolve_tiles(fb, 0, fb->tiles_x * fb->tiles_y, bits);
+    fb->pend_any &= ~bits;
+}
+
+void hgl_fb_settle(struct hgl_framebuffer *fb)
+{
+    if (!fb->pend_any)
+        return;
+    unsigned any = 0;
+    for (int b = 0, n = fb->tiles_x * fb->tiles_y; b < n; b++)
+        any |= fb->pending[b];
+    fb->pend_any = any;
 }

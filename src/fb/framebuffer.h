@@ -41,7 +41,26 @@ struct hgl_framebuffer {
     int tiles_x, tiles_y;
     bool hiz_off;       /* the application may write the depth buffer itself
                            (OSMesaGetDepthBuffer): zmax is never used */
+    /* Deferred clears.  A clear of a whole buffer (every pixel, every
+     * channel or bit) writes nothing: it marks every tile pending for that
+     * buffer (HGL_PEND_*) with the value in pend_*.  A pending tile's
+     * pixels of that buffer hold the value, whatever its memory holds, and
+     * are written when something first needs them: the thread drawing a
+     * triangle into the tile (tri.c), which skips the color where the
+     * triangle overwrites every pixel of the tile; and, for the whole
+     * framebuffer, any other reader or writer (hgl_fb_resolve). */
+    uint8_t *pending;   /* per tile */
+    unsigned pend_any;  /* HGL_PEND_* some tile may have */
+    uint8_t pend_rgba[4];
+    uint32_t pend_z;
+    uint8_t pend_s;
+    bool defer_off;     /* every clear is written at once */
 };
+
+#define HGL_PEND_COLOR 1u
+#define HGL_PEND_DEPTH 2u
+#define HGL_PEND_STENCIL 4u
+#define HGL_PEND_ALL 7u
 
 /* A pixel rectangle [x0, x1) x [y0, y1). */
 struct hgl_rect {
@@ -62,6 +81,27 @@ void hgl_fb_hiz_reset(struct hgl_framebuffer *fb);
 /* The depth buffer's rectangle r (inside the framebuffer) was set to
  * value: the tiles inside r hold only value, the others it among theirs. */
 void hgl_fb_hiz_cleared(struct hgl_framebuffer *fb, struct hgl_rect r, uint32_t value);
+
+/* Mark every tile pending for the buffers in bits (HGL_PEND_*), with the
+ * values rgba, z and s for those; for the depth buffer, also its tiles'
+ * bounds (exact: z is every value). */
+void hgl_fb_defer_clear(struct hgl_framebuffer *fb, unsigned bits, const uint8_t rgba[4],
+                        uint32_t z, uint8_t s);
+/* Write tile b's pending buffers among bits, and drop them from its
+ * pending set. */
+void hgl_fb_resolve_tile_bits(struct hgl_framebuffer *fb, int b, unsigned bits);
+static inline void hgl_fb_resolve_tile(struct hgl_framebuffer *fb, int b, unsigned bits)
+{
+    if (fb->pending[b] & bits)
+        hgl_fb_resolve_tile_bits(fb, b, bits);
+}
+/* The same for tiles b0 .. b1 - 1. */
+void hgl_fb_resolve_tiles(struct hgl_framebuffer *fb, int b0, int b1, unsigned bits);
+/* The same for every tile: afterwards no tile is pending for bits. */
+void hgl_fb_resolve(struct hgl_framebuffer *fb, unsigned bits);
+/* pend_any made exact again (the rasterizer's threads resolve tiles but
+ * leave it as it is): between draws, with no thread drawing. */
+void hgl_fb_settle(struct hgl_framebuffer *fb);
 
 /* An empty framebuffer with a depth buffer of depth_bits (0: none) and no
  * stencil buffer; hgl_fb_want_stencil before the first resize adds one. */

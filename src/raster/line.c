@@ -62,6 +62,10 @@ void hgl_raster_fragment(const struct hgl_raster_state *st, struct hgl_framebuff
 {
     if (!in_clip_rect(st, x, y))
         return;
+    /* (points, lines, pixel rectangles and antialiased polygons' edges:
+     * drawn on the calling thread, with no worker running) */
+    if (fb->pend_any)
+        hgl_fb_resolve(fb, HGL_PEND_ALL);
     if (st->sampler) {
         double texel[4];
         hgl_texture_sample(st->sampler, tc[0], tc[1], tc[2], texel);

@@ -762,6 +762,9 @@ static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *
     const bool less = st->depth_func == HGL_DEPTH_LESS;
     if (less ? lo >= fb->zmax[b] : lo > fb->zmax[b])
         return true;
+    if ((fb->pend_any & HGL_PEND_DEPTH) && (fb->pending[b] & HGL_PEND_DEPTH))
+        /* (a deferred clear: pend_z is every value) */
+        return less ? lo >= fb->pend_z : lo > fb->pend_z;
     if (fb->zscanned[b] || 2 * area < HGL_TILE_W * HGL_TILE_H)
         return false;
     const struct hgl_rect tile = hgl_fb_tile(fb, b);
@@ -775,6 +778,17 @@ static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *
     fb->zmax[b] = mx;
     fb->zscanned[b] = 1;
     return less ? lo >= mx : lo > mx;
+}
+
+/* The deferred clears (fb/framebuffer.h) of the buffers in bits written
+ * in the tiles r meets. */
+static void resolve_rect(struct hgl_framebuffer *fb, struct hgl_rect r, unsigned bits)
+{
+    /* (r is in the framebuffer: no negative coordinates) */
+    const unsigned tx0 = (unsigned)r.x0 / HGL_TILE_W, tx1 = (unsigned)(r.x1 - 1) / HGL_TILE_W;
+    for (unsigned ty = (unsigned)r.y0 / HGL_TILE_H; ty <= (unsigned)(r.y1 - 1) / HGL_TILE_H; ty++)
+        for (unsigned tx = tx0; tx <= tx1; tx++)
+            hgl_fb_resolve_tile(fb, (int)(ty * (unsigned)fb->tiles_x + tx), bits);
 }
 
 /* Draw the part r of the box with fn, as classified (t->edges_in,
@@ -829,12 +843,26 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
      * (the less of the two), so the bound comes down to the part's
      * greatest depth value if that is less. */
     const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
-    const bool hiz = !small && depth && fb->zmax && !fb->hiz_off && !st->stencil_test &&
-                     (st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL);
+    const bool less_equal =
+        st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL;
+    const bool hiz = !small && depth && fb->zmax && !fb->hiz_off && !st->stencil_test && less_equal;
+    /* The deferred clears of the buffers this triangle reads or writes are
+     * written in each tile it draws in first, but for the color of a tile
+     * the triangle overwrites whole: one it covers entirely (c == 3 below)
+     * whose every pixel passes (no alpha, stencil or stipple test; a depth
+     * test, if any, passed by the triangle's depth values wherever the tile
+     * holds the clear's) and takes the fragment's color as it is. */
+    const unsigned touch = fb->pend_any ? HGL_PEND_COLOR | (depth ? HGL_PEND_DEPTH : 0u) |
+                                              (st->stencil_test ? HGL_PEND_STENCIL : 0u)
+                                        : 0u;
+    const bool pend = (fb->pend_any & touch) != 0;
     if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
         /* (such a part is never inside the triangle whole: it lowers no
-         * bound; and one too small for the bounds spans tiles as it likes) */
+         * bound and overwrites no tile; and one too small for the bounds
+         * spans tiles as it likes) */
         if (!hiz) {
+            if (pend)
+                resolve_rect(fb, r, touch);
             raster_part(fn, &t, r, false);
             return;
         }
@@ -842,6 +870,8 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
         if ((r.x1 - 1) / HGL_TILE_W == tx0 && (r.y1 - 1) / HGL_TILE_H == ty0) {
             const int b = ty0 * fb->tiles_x + tx0;
             if (!hiz_skip(st, fb, t.k, &p->tri, r, b)) {
+                if (pend)
+                    hgl_fb_resolve_tile(fb, b, touch);
                 raster_part(fn, &t, r, false);
                 fb->zscanned[b] &= !st->depth_write; /* (its values may be lower now) */
             }
@@ -849,6 +879,9 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
         }
     }
     const bool lower = hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
+    const bool overwrite = pend && st->color_mask == 15u && !st->blend && !st->logic_op &&
+                           !st->alpha_test && !st->stencil_test && !st->polygon_stipple &&
+                           (!depth || less_equal);
     /* The screen tiles r meets, row by row of tiles, each tile rejected or
      * accepted whole where it can be.  Neighbours in a row that classify
      * alike are drawn as one part (one span per row instead of one per
@@ -864,11 +897,24 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
             if (tx < r.x1 && !(hiz && hiz_skip(st, fb, t.k, &p->tri, tr, b)) &&
                 classify_rect(&p->tri, tr, &t)) {
                 c = t.edges_in + 2 * t.planes_in;
+                uint32_t lo, hi;
+                const bool whole =
+                    c == 3 && (overwrite || lower) && rect_same(tr, hgl_fb_tile(fb, b));
+                if (pend && (fb->pending[b] & touch)) {
+                    unsigned moot = 0; /* what the part overwrites whole: left unwritten */
+                    if (overwrite && whole &&
+                        (!depth || ((fb->pending[b] & HGL_PEND_DEPTH) &&
+                                    depth_range(st, fb, &p->tri, tr, &lo, &hi) &&
+                                    (st->depth_func == HGL_DEPTH_LESS ? hi < fb->pend_z
+                                                                      : hi <= fb->pend_z))))
+                        moot = HGL_PEND_COLOR;
+                    hgl_fb_resolve_tile(fb, b, touch & ~moot);
+                    fb->pending[b] = (uint8_t)(fb->pending[b] & ~moot);
+                }
                 if (hiz) /* (drawn below: a bound read off the buffer may be loose then) */
                     fb->zscanned[b] &= !st->depth_write;
-                uint32_t lo, hi;
-                if (lower && c == 3 && rect_same(tr, hgl_fb_tile(fb, b)) &&
-                    depth_range(st, fb, &p->tri, tr, &lo, &hi) && hi < fb->zmax[b]) {
+                if (lower && whole && depth_range(st, fb, &p->tri, tr, &lo, &hi) &&
+                    hi < fb->zmax[b]) {
                     fb->zmax[b] = hi; /* (the part is drawn below, with this run or the next) */
                     fb->zscanned[b] = 0;
                 }

@@ -16,3 +16,4 @@ unit_tests += [
   ['raster_hierarchy', files('test_hierarchy.c'), 'internal', 'raster'],
 ]
 unit_tests += [['raster_hiz', files('test_hiz.c'), 'internal', 'raster']]
+unit_tests += [['raster_deferred_clear', files('test_deferred_clear.c'), 'internal', 'raster']]

@@ -75,7 +75,8 @@ static void free_view(struct view *v)
  * bound is below a depth value in it (printed). */
 static int check_bounds(const char *what, int step)
 {
-    const struct hgl_framebuffer *fb = &hgl_current()->fb;
+    struct hgl_framebuffer *fb = &hgl_current()->fb;
+    hgl_fb_resolve(fb, HGL_PEND_ALL); /* (the buffers as drawn, deferred clears written) */
     int lowered = 0;
     for (int ty = 0; ty < fb->tiles_y; ty++)
         for (int tx = 0; tx < fb->tiles_x; tx++) {
@@ -171,10 +172,12 @@ static void compare(const struct view *a, const struct view *b, const char *what
 {
     OSMesaMakeCurrent(a->c, a->buf, GL_UNSIGNED_BYTE, FW, FH);
     glFinish();
-    const struct hgl_framebuffer *fa = &hgl_current()->fb;
+    struct hgl_framebuffer *fa = &hgl_current()->fb;
+    hgl_fb_resolve(fa, HGL_PEND_ALL);
     OSMesaMakeCurrent(b->c, b->buf, GL_UNSIGNED_BYTE, FW, FH);
     glFinish();
-    const struct hgl_framebuffer *fb = &hgl_current()->fb;
+    struct hgl_framebuffer *fb = &hgl_current()->fb;
+    hgl_fb_resolve(fb, HGL_PEND_ALL);
     const size_t n = (size_t)FW * FH;
     for (size_t i = 0; i < n; i++)
         if (fa->depth[i] != fb->depth[i] || memcmp(fa->color + 4 * i, fb->color + 4 * i, 4) != 0 ||
