@@ -37,36 +37,21 @@
 
 #include "context.h"
 #include "rt_common.h"
+#include "rt_view.h"
 
 #define FW (2 * HGL_TILE_W + 61) /* three tiles across, the last one cut */
 #define FH (7 * HGL_TILE_H + 3)
 #define STEPS 80
 
-struct view {
-    OSMesaContext c;
-    unsigned char *buf;
-};
 
-static struct view make_view(bool defer_off)
+static struct rt_view make_view(bool defer_off)
 {
-    struct view v;
-    v.c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
-    assert_non_null(v.c);
-    v.buf = calloc((size_t)FW * FH, 4);
-    assert_non_null(v.buf);
-    assert_true(OSMesaMakeCurrent(v.c, v.buf, GL_UNSIGNED_BYTE, FW, FH));
+    struct rt_view v = rt_view_make(16, FW, FH);
     struct hgl_framebuffer *fb = &hgl_current()->fb;
     assert_non_null(fb->pending);
     assert_false(fb->defer_off);
     fb->defer_off = defer_off;
     return v;
-}
-
-static void free_view(struct view *v)
-{
-    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
-    OSMesaDestroyContext(v->c);
-    free(v->buf);
 }
 
 /* FNV-1a over n bytes (four at a time), folded into h. */
@@ -254,7 +239,7 @@ static void random_op(struct rt_rng *r, uint64_t *h)
  * every buffer after every step too (a wrong pixel is seen before a later
  * step covers it; a deferred clear then lasts one step), even ones only
  * where random_op reads (deferred clears last longer). */
-static uint64_t run_sequence(const struct view *v, uint64_t seq, int *pending_steps)
+static uint64_t run_sequence(const struct rt_view *v, uint64_t seq, int *pending_steps)
 {
     assert_true(OSMesaMakeCurrent(v->c, v->buf, GL_UNSIGNED_BYTE, FW, FH));
     g_buf = v->buf;
@@ -283,7 +268,7 @@ static void test_random_sequences(void **state)
     for (int th = 0; th < 3; th++) {
         setenv("HGL_NUM_THREADS", threads[th], 1);
         for (uint64_t seq = 0; seq < 8; seq++) {
-            struct view a = make_view(false), b = make_view(true);
+            struct rt_view a = make_view(false), b = make_view(true);
             const uint64_t ha = run_sequence(&a, seq, &pending_steps);
             const uint64_t hb = run_sequence(&b, seq, &unused);
             if (ha != hb)
@@ -291,8 +276,8 @@ static void test_random_sequences(void **state)
                          "written at once",
                          threads[th], (unsigned)seq);
             assert_int_equal(unused, 0); /* (nothing deferred there) */
-            free_view(&a);
-            free_view(&b);
+            rt_view_free(&a);
+            rt_view_free(&b);
         }
     }
     unsetenv("HGL_NUM_THREADS");
@@ -328,7 +313,7 @@ static bool memory_is(const struct hgl_framebuffer *fb, uint32_t rgba, uint32_t 
 static void test_what_is_deferred(void **state)
 {
     (void)state;
-    struct view v = make_view(false);
+    struct rt_view v = make_view(false);
     struct hgl_framebuffer *fb = &hgl_current()->fb;
     const int nt = fb->tiles_x * fb->tiles_y;
     uint32_t pattern;
@@ -409,7 +394,7 @@ static void test_what_is_deferred(void **state)
                          HGL_PEND_COLOR | HGL_PEND_DEPTH);
     assert_int_equal(fb->color[0], 0); /* (green, over the clear's red) */
     assert_int_equal(fb->color[4 * (HGL_TILE_W - 1)], 255); /* (the clear's, in tile 0) */
-    free_view(&v);
+    rt_view_free(&v);
 }
 
 /* What a tile's deferred clear decides, one case at a time: after a clear
@@ -505,7 +490,7 @@ static void scene(int k)
 
 static uint64_t run_scene(int k, bool defer_off)
 {
-    struct view v = make_view(defer_off);
+    struct rt_view v = make_view(defer_off);
     glClearColor(0.5f, 0.25f, 0.75f, 1);
     glClear(GL_COLOR_BUFFER_BIT); /* (the memory: not this, but a pattern below) */
     glFinish();
@@ -519,7 +504,7 @@ static uint64_t run_scene(int k, bool defer_off)
     scene(k);
     const uint64_t h = read_all();
     assert_int_equal(glGetError(), GL_NO_ERROR);
-    free_view(&v);
+    rt_view_free(&v);
     return h;
 }
 
@@ -543,7 +528,7 @@ static void test_scenes(void **state)
 static void test_depth_buffer_handed_out(void **state)
 {
     (void)state;
-    struct view v = make_view(false);
+    struct rt_view v = make_view(false);
     GLint w, hh, bpv;
     void *p;
     glClearDepth(0.25);
@@ -556,7 +541,7 @@ static void test_depth_buffer_handed_out(void **state)
     for (int i = 0; i < w * hh; i++)
         if (d[i] != 0xbfffffu) /* 0.75 (2^24 - 1), rounded */
             fail_msg("depth value %d is %u after a clear to 0.75", i, d[i]);
-    free_view(&v);
+    rt_view_free(&v);
 }
 
 int main(void)

@@ -34,23 +34,15 @@
 
 #include "context.h"
 #include "rt_common.h"
+#include "rt_view.h"
 
 #define FW (2 * HGL_TILE_W + 61) /* three tiles across, the last one cut */
 #define FH (6 * HGL_TILE_H + 5)
 
-struct view {
-    OSMesaContext c;
-    unsigned char *buf;
-};
 
-static struct view make_view(bool bounds_off)
+static struct rt_view make_view(bool bounds_off)
 {
-    struct view v;
-    v.c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
-    assert_non_null(v.c);
-    v.buf = calloc((size_t)FW * FH, 4);
-    assert_non_null(v.buf);
-    assert_true(OSMesaMakeCurrent(v.c, v.buf, GL_UNSIGNED_BYTE, FW, FH));
+    struct rt_view v = rt_view_make(0, FW, FH);
     glEnable(GL_DEPTH_TEST);
     if (bounds_off) {
         GLint w, h, bpv;
@@ -62,13 +54,6 @@ static struct view make_view(bool bounds_off)
         assert_non_null(hgl_current()->fb.zmax);
     }
     return v;
-}
-
-static void free_view(struct view *v)
-{
-    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
-    OSMesaDestroyContext(v->c);
-    free(v->buf);
 }
 
 /* Tiles whose bound is below the largest value, or -1 when some tile's
@@ -168,7 +153,7 @@ static void random_op(struct rt_rng *r)
     }
 }
 
-static void compare(const struct view *a, const struct view *b, const char *what, int step)
+static void compare(const struct rt_view *a, const struct rt_view *b, const char *what, int step)
 {
     OSMesaMakeCurrent(a->c, a->buf, GL_UNSIGNED_BYTE, FW, FH);
     glFinish();
@@ -198,7 +183,7 @@ static void test_random_sequences(void **state)
         for (int seq = 0; seq < 6; seq++) {
             char what[64];
             snprintf(what, sizeof what, "threads %s, sequence %d", threads[th], seq);
-            struct view a = make_view(false), b = make_view(true);
+            struct rt_view a = make_view(false), b = make_view(true);
             struct rt_rng ra = {0x412a0u + (uint64_t)seq}, rb = ra;
             for (int step = 0; step < 60; step++) {
                 /* (each view is finished before the other is bound: a
@@ -218,8 +203,8 @@ static void test_random_sequences(void **state)
                 checked++;
             }
             assert_int_equal(glGetError(), GL_NO_ERROR);
-            free_view(&a);
-            free_view(&b);
+            rt_view_free(&a);
+            rt_view_free(&b);
         }
     }
     unsetenv("HGL_NUM_THREADS");
@@ -246,7 +231,7 @@ static void quad(double z0, double z1, float red)
 static void test_tight_and_skipping(void **state)
 {
     (void)state;
-    struct view v = make_view(false);
+    struct rt_view v = make_view(false);
     glEnable(GL_DEPTH_TEST);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
@@ -301,7 +286,7 @@ static void test_tight_and_skipping(void **state)
         for (int x = rx0; x < rx0 + HGL_TILE_W; x++)
             drawn += fb->color[4 * ((size_t)y * FW + (size_t)x)] == 255;
     assert_int_equal(drawn, HGL_TILE_W * HGL_TILE_H);
-    free_view(&v);
+    rt_view_free(&v);
 }
 
 /* A second pass over the same constant depth (multipass rendering): under
@@ -310,7 +295,7 @@ static void test_tight_and_skipping(void **state)
 static void test_equal_depth_second_pass(void **state)
 {
     (void)state;
-    struct view v = make_view(false);
+    struct rt_view v = make_view(false);
     struct hgl_framebuffer *fb = &hgl_current()->fb;
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
@@ -330,7 +315,7 @@ static void test_equal_depth_second_pass(void **state)
         if (fb->color[4 * i] != 255)
             fail_msg("pixel (%d, %d) failed LEQUAL against its own depth", (int)(i % FW),
                      (int)(i / FW));
-    free_view(&v);
+    rt_view_free(&v);
 }
 
 int main(void)
