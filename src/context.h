@@ -271,10 +271,12 @@ struct hgl_context {
     struct hgl_prepared *batch_prep;
     /* per chunk of the batch: its tiles' lists (bin_list), where each
      * tile's starts (bin_start), and scratch for making them (bin_pos); per
-     * tile, the chunks that have triangles there (bit c for chunk c) */
-    uint32_t *bin_start, *bin_pos, *bin_list;
-    atomic_uint *bin_mask;
-    int bin_tiles;                  /* the tiles these are allocated for */
+     * thread and tile, the chunks the thread set up that have triangles
+     * there (bit c for chunk c; thread i's row at bin_mask + i *
+     * bin_mask_stride, written by that thread alone) */
+    uint32_t *bin_start, *bin_pos, *bin_list, *bin_mask;
+    size_t bin_mask_stride;
+    int bin_tiles, bin_threads;     /* the tiles and threads these are allocated for */
     atomic_uint chunk_next;         /* the next chunk for a thread to set up */
     atomic_uint tile_next;          /* the next tile for a thread to take */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */

@@ -249,6 +249,9 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
  *  2. After a barrier, the threads take tiles one at a time, each the next
  *     one nobody has taken yet, and draw the tile's triangles in it: the
  *     chunks' lists for that tile, chunk after chunk, so in primitive order.
+ *     Which chunks have triangles in a tile each thread notes for the
+ *     chunks it set up, in a row of its own (no cache line that two threads
+ *     write in turn); a tile's are the rows' union.
  * A thread that is slowed down (by the machine, or by a tile full of work)
  * takes fewer chunks and tiles; the others take more.
  * So every triangle is set up once, by one thread, and every pixel is
@@ -358,9 +361,10 @@ static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *p
 }
 
 /* Set up chunk c of the batch and make its lists: for each tile b with
- * bit c set in bin_mask[b], the triangles bin_list[c * SETUP_CHUNK * nt +
- * k] for k from bin_start[c * (nt + 1) + b] up to the next tile's start. */
-static void bin_chunk(const struct draw_job *j, size_t c)
+ * bit c set in mask[b] (the row of the thread doing this), the triangles
+ * bin_list[c * SETUP_CHUNK * nt + k] for k from bin_start[c * (nt + 1) +
+ * b] up to the next tile's start. */
+static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
 {
     struct hgl_context *ctx = j->ctx;
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
@@ -388,7 +392,7 @@ static void bin_chunk(const struct draw_job *j, size_t c)
     uint32_t total = 0;
     for (int b = lo; b <= hi; b++) {
         if (pos[b])
-            atomic_fetch_or_explicit(&ctx->bin_mask[b], 1u << c, memory_order_relaxed);
+            mask[b] |= 1u << c;
         start[b] = total;
         total += pos[b];
         pos[b] = start[b];
@@ -413,11 +417,13 @@ static void raster_job(void *arg, int index, int count)
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
     /* 1: chunks of the batch, each to the first thread free to take it */
+    uint32_t *mask = ctx->bin_mask + (size_t)index * ctx->bin_mask_stride;
+    memset(mask, 0, (size_t)nt * sizeof *mask); /* (read by all in the last run's step 2) */
     for (;;) {
         const size_t c = atomic_fetch_add_explicit(&ctx->chunk_next, 1u, memory_order_relaxed);
         if (c >= chunks)
             break;
-        bin_chunk(j, c);
+        bin_chunk(j, c, mask);
     }
     hgl_pool_barrier(ctx->pool);
     /* 2: the tiles, each to the first thread free to take it */
@@ -427,9 +433,9 @@ static void raster_job(void *arg, int index, int count)
             break;
         const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
         const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
-        /* (the chunks with triangles here; cleared for the next batch) */
-        unsigned m = atomic_load_explicit(&ctx->bin_mask[b], memory_order_relaxed);
-        atomic_store_explicit(&ctx->bin_mask[b], 0u, memory_order_relaxed);
+        uint32_t m = 0; /* (the chunks with triangles here) */
+        for (int i = 0; i < count; i++)
+            m |= ctx->bin_mask[(size_t)i * ctx->bin_mask_stride + b];
         for (; m; m &= m - 1) {
             const size_t c = (size_t)__builtin_ctz(m);
             const uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
@@ -479,14 +485,15 @@ void hgl_free_bins(struct hgl_context *ctx)
     ctx->batch_prep = NULL;
     ctx->bin_start = ctx->bin_pos = ctx->bin_list = NULL;
     ctx->bin_mask = NULL;
-    ctx->bin_tiles = 0;
+    ctx->bin_tiles = ctx->bin_threads = 0;
 }
 
-/* The setups and tile lists of the threads' batches (for nt tiles),
- * allocated once (again when the framebuffer grows); false without them. */
+/* The setups and tile lists of the threads' batches (for nt tiles and
+ * the pool's threads), allocated once (again when the framebuffer grows);
+ * false without them. */
 static bool bins_ready(struct hgl_context *ctx, int nt)
 {
-    if (nt <= ctx->bin_tiles && ctx->batch_prep)
+    if (nt <= ctx->bin_tiles && ctx->pool_threads <= ctx->bin_threads && ctx->batch_prep)
         return true;
     const size_t n = (size_t)nt;
     hgl_free_bins(ctx);
@@ -495,8 +502,12 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     ctx->bin_pos = malloc(BATCH_CHUNKS * n * sizeof *ctx->bin_pos);
     /* every triangle of a chunk in every tile, at worst */
     ctx->bin_list = malloc(BATCH_CHUNKS * SETUP_CHUNK * n * sizeof *ctx->bin_list);
-    ctx->bin_mask = calloc(n, sizeof *ctx->bin_mask); /* (emptied as they are drawn) */
+    /* (each thread's row on cache lines of its own) */
+    ctx->bin_mask_stride = (n + 15u) / 16u * 16u;
+    const int threads = ctx->pool_threads > 1 ? ctx->pool_threads : 1;
+    ctx->bin_mask = aligned_alloc(64, (size_t)threads * ctx->bin_mask_stride * sizeof *ctx->bin_mask);
     ctx->bin_tiles = nt;
+    ctx->bin_threads = threads;
     if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list &&
         ctx->bin_mask)
         return true;
