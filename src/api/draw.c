@@ -505,7 +505,8 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     /* (each thread's row on cache lines of its own) */
     ctx->bin_mask_stride = (n + 15u) / 16u * 16u;
     const int threads = ctx->pool_threads > 1 ? ctx->pool_threads : 1;
-    ctx->bin_mask = aligned_alloc(64, (size_t)threads * ctx->bin_mask_stride * sizeof *ctx->bin_mask);
+    ctx->bin_mask =
+        aligned_alloc(64, (size_t)threads * ctx->bin_mask_stride * sizeof *ctx->bin_mask);
     ctx->bin_tiles = nt;
     ctx->bin_threads = threads;
     if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list &&

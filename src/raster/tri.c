@@ -328,8 +328,9 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     const int nclip = t->planes_in ? 0 : tri->nclip;
     const bool planes = dplanes || nclip || st->polygon_stipple;
     /* the single-precision texture stage of GL_FASTEST and GL_DONT_CARE
-     * (kern_ftex.h): the states it computes, with nothing after texturing but the write, and
-     * the depth test (if any) already done by the depth stage */
+     * (kern_ftex.h): the states it computes, with nothing after texturing
+     * but the write, and the depth test (if any) already done by the depth
+     * stage */
     const struct hgl_sampler *sm = st->sampler;
     const bool fk = tex && !ops && (!depth || zk) && st->tex_float && st->color_mask == 15u &&
                     sm->pot_repeat &&
