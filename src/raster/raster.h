@@ -151,22 +151,25 @@ struct hgl_raster_state {
     unsigned logic_opcode;       /* 0..15: GL_CLEAR + n */
 };
 
-/* The per-triangle setup: what the pixel loop evaluates. */
+/* The per-triangle setup: what the pixel loop evaluates.  What every
+ * triangle's pixels read comes first, in as few cache lines as it fits:
+ * with threads, a triangle is mostly drawn by another thread than the one
+ * that set it up, and each of those lines comes from the other core. */
 struct hgl_tri_setup {
     double e[3][3];     /* edge i: (a, b, c), already multiplied by sign(det) */
-    double v[3][3];     /* the folded vertices (X, Y, w) */
     double band[3];     /* |E_i| <= band[i]: the sign is decided exactly from v */
+    double zplane[3];   /* ndc z = zplane . (px, py, 1) */
+    double depth_offset;    /* glPolygonOffset, in window depth (0 if off) */
+    struct hgl_rect box; /* pixels to visit, inside state->clip */
+    double det;         /* signed determinant of M */
     double sign;        /* sign(det) */
+    bool test_depth_planes; /* false when every point lies between the planes */
+    bool front;         /* front-facing per glFrontFace */
+    int nclip;              /* user clip planes that cut the triangle */
+    double v[3][3];     /* the folded vertices (X, Y, w) */
     double near[3];     /* sum (w_i + z_i) e_i, times sign(det): >= 0 inside */
     double far[3];      /* sum (w_i - z_i) e_i, times sign(det): >= 0 inside */
-    bool test_depth_planes; /* false when every point lies between the planes */
-    int nclip;              /* user clip planes that cut the triangle */
     double clip[HGL_MAX_CLIP_PLANES][3]; /* sum (plane . v_i) e_i: >= 0 inside */
-    double depth_offset;    /* glPolygonOffset, in window depth (0 if off) */
-    double zplane[3];   /* ndc z = zplane . (px, py, 1) */
-    double det;         /* signed determinant of M */
-    bool front;         /* front-facing per glFrontFace */
-    struct hgl_rect box; /* pixels to visit, inside state->clip */
 };
 
 /* Fold the viewport into a clip-space vertex: out = (X, Y, w). */
@@ -210,15 +213,17 @@ static inline bool hgl_edge_inside(const double e[3], double px, double py)
     return E > 0.0 || (E == 0.0 && (e[0] > 0.0 || (e[0] == 0.0 && e[1] > 0.0)));
 }
 
-/* A triangle ready for the pixel loop: its setup and what it interpolates. */
+/* A triangle ready for the pixel loop: what it interpolates and its
+ * setup (the most read first, as in hgl_tri_setup). */
 struct hgl_prepared {
-    struct hgl_tri_setup tri;
-    bool smooth;                   /* interpolate color (else flat_*) */
-    float attr[3][HGL_MAX_VARYINGS];
-    double flat_color[4];
-    uint8_t flat_rgba[4];
     double S[3], T[3], Q[3];       /* texture planes: sum s_i e_i, t_i e_i, q_i e_i */
+    float color[3][4];             /* the vertices' colors (smooth) */
+    bool smooth;                   /* interpolate color (else flat_*) */
     bool tex_affine;               /* w and q equal at the vertices: S/Q affine on screen */
+    uint8_t flat_rgba[4];
+    double flat_color[4];
+    struct hgl_tri_setup tri;
+    float eye[3][3];               /* the vertices' eye positions (fog) */
 };
 
 /* The screen is shared out between threads in tiles of HGL_TILE_W x

@@ -233,8 +233,7 @@ static inline void fog_fragment(const struct tri_ctx *t, double l0, double l1, d
 {
     double e[3];
     for (int k = 0; k < 3; k++)
-        e[k] = l0 * t->p->attr[0][HGL_VARYING_EYE + k] + l1 * t->p->attr[1][HGL_VARYING_EYE + k] +
-               l2 * t->p->attr[2][HGL_VARYING_EYE + k];
+        e[k] = l0 * t->p->eye[0][k] + l1 * t->p->eye[1][k] + l2 * t->p->eye[2][k];
     hgl_frag_fog(t->st, e, c);
 }
 
@@ -352,10 +351,10 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         for (int k = 0; k < 3; k++)
             fa.a[k] = tri->e[k][0];
         for (int k = 0; k < 4; k++) {
-            const float a0 = smooth ? t->p->attr[0][k] : (float)t->p->flat_color[k];
+            const float a0 = smooth ? t->p->color[0][k] : (float)t->p->flat_color[k];
             fa.c0[k] = a0;
-            fa.d1[k] = smooth ? t->p->attr[1][k] - a0 : 0.0f;
-            fa.d2[k] = smooth ? t->p->attr[2][k] - a0 : 0.0f;
+            fa.d1[k] = smooth ? t->p->color[1][k] - a0 : 0.0f;
+            fa.d2[k] = smooth ? t->p->color[2][k] - a0 : 0.0f;
         }
     }
 
@@ -374,10 +373,10 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         for (int k = 0; k < 3; k++)
             cc.a[k] = tri->e[k][0];
         for (int k = 0; k < 4; k++) {
-            const double a0 = t->p->attr[0][k];
+            const double a0 = t->p->color[0][k];
             cc.c0[k] = a0;
-            cc.d1[k] = t->p->attr[1][k] - a0;
-            cc.d2[k] = t->p->attr[2][k] - a0;
+            cc.d1[k] = t->p->color[1][k] - a0;
+            cc.d2[k] = t->p->color[2][k] - a0;
         }
     }
 
@@ -539,8 +538,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                     const double inv = cinv != 0.0 ? cinv : 1.0 / (E0 + E1 + E2);
                     const double l1 = E1 * inv, l2 = E2 * inv;
                     for (int k = 0; k < 4; k++) {
-                        const double a0 = t->p->attr[0][k];
-                        c[k] = a0 + l1 * (t->p->attr[1][k] - a0) + l2 * (t->p->attr[2][k] - a0);
+                        const double a0 = t->p->color[0][k];
+                        c[k] = a0 + l1 * (t->p->color[1][k] - a0) + l2 * (t->p->color[2][k] - a0);
                     }
                 } else {
                     memcpy(c, t->p->flat_color, sizeof c);
@@ -606,11 +605,10 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
      * the eye positions (fog, flat or smooth) */
     if (st->fog)
         for (int i = 0; i < 3; i++)
-            memcpy(p->attr[i] + HGL_VARYING_EYE, vs[i]->attr + HGL_VARYING_EYE,
-                   3 * sizeof p->attr[i][0]);
+            memcpy(p->eye[i], vs[i]->attr + HGL_VARYING_EYE, sizeof p->eye[i]);
     if (smooth) {
         for (int i = 0; i < 3; i++)
-            memcpy(p->attr[i], vs[i]->attr + co, 4 * sizeof p->attr[i][0]);
+            memcpy(p->color[i], vs[i]->attr + co, sizeof p->color[i]);
         /* Three equal colors interpolate to themselves: take the flat path. */
         if (memcmp(v0->attr + co, v1->attr + co, 4 * sizeof v0->attr[0]) == 0 &&
             memcmp(v0->attr + co, v2->attr + co, 4 * sizeof v0->attr[0]) == 0) {
