@@ -153,8 +153,8 @@ struct hgl_raster_state {
 
 /* The per-triangle setup: what the pixel loop evaluates.  What every
  * triangle's pixels read comes first, in as few cache lines as it fits:
- * with threads, a triangle is mostly drawn by another thread than the one
- * that set it up, and each of those lines comes from the other core. */
+ * with threads, a triangle is often drawn by another thread than the one
+ * that set it up, and each of those lines then comes from the other core. */
 struct hgl_tri_setup {
     double e[3][3];     /* edge i: (a, b, c), already multiplied by sign(det) */
     double band[3];     /* |E_i| <= band[i]: the sign is decided exactly from v */
