@@ -22,6 +22,10 @@
  *    random moments, drawn once with deferral and once in a context that
  *    writes every clear at once (fb.defer_off), give the same reads, with
  *    1, 2 and 3 threads.
+ *  - The same, one case at a time (test_scenes), over memory holding a
+ *    pattern: each condition that stops a triangle from overwriting a tile
+ *    whole, among them a quad whose greatest depth value in a tile is
+ *    exactly the cleared one, under LESS.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -403,7 +407,7 @@ static void test_what_is_deferred(void **state)
  * wrote the clear at once.  Most scenes draw a quad over the whole screen
  * that must not overwrite a tile whole (the clear's color must show), a few
  * one that does, and the rest read the buffers in other ways. */
-#define SCENES 16
+#define SCENES 17
 static void scene(int k)
 {
     const float opaque[4] = {0, 1, 0, 1}, faint[4] = {0, 0, 1, 0.25f};
@@ -474,6 +478,20 @@ static void scene(int k)
         glCopyPixels(FW / 2, FH / 2, FW / 3, FH / 3, GL_DEPTH);
         glRasterPos2d(-0.9, 0.2);
         glCopyPixels(FW / 2, FH / 2, FW / 3, FH / 3, GL_COLOR);
+        break;
+    case 16:
+        /* Nearly level, from 3 steps of the depth buffer in front of the
+         * clear's depth (0.5, stored as 2^23) on the left to a quarter step
+         * behind it on the right, so that the right-hand tiles, which the
+         * quad's first triangle covers whole, hold pixels at exactly the
+         * clear's value, which fail LESS, and pixels in front of it. */
+        glColor4fv(opaque);
+        glBegin(GL_QUADS);
+        glVertex3d(-1, -1, -6.0 / 16777216);
+        glVertex3d(1, -1, 0.5 / 16777216);
+        glVertex3d(1, 1, 0.5 / 16777216);
+        glVertex3d(-1, 1, -6.0 / 16777216);
+        glEnd();
         break;
     default: { /* stencil drawn as pixels, then a stencil test */
         static GLubyte s[40 * 20];
