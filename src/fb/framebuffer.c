@@ -21,71 +21,55 @@ void hgl_fb_init(struct hgl_framebuffer *fb, int depth_bits)
                                      : 0;
 }
 
+/* Free fb's buffers and per-tile arrays (the pointers are left as they are). */
+static void free_storage(const struct hgl_framebuffer *fb)
+{
+    free(fb->color);
+    free(fb->depth);
+    free(fb->stencil);
+    free(fb->zmax);
+    free(fb->zscanned);
+    free(fb->pending);
+}
+
 bool hgl_fb_resize(struct hgl_framebuffer *fb, int width, int height)
 {
     if (width < 1 || height < 1 || width > HGL_MAX_FB_SIZE || height > HGL_MAX_FB_SIZE)
         return false;
     if (width == fb->width && height == fb->height && fb->color)
         return true;
-    size_t n = (size_t)width * (size_t)height;
-    uint8_t *color = malloc(n * 4);
-    uint32_t *depth = NULL;
-    uint8_t *stencil = NULL;
-    if (fb->depth_bits > 0)
-        depth = malloc(n * sizeof *depth);
-    if (fb->stencil_bits > 0)
-        stencil = malloc(n);
+    const size_t n = (size_t)width * (size_t)height;
     const int tx = (width + HGL_TILE_W - 1) / HGL_TILE_W, ty = (height + HGL_TILE_H - 1) / HGL_TILE_H;
-    uint32_t *zmax = depth ? malloc((size_t)tx * (size_t)ty * sizeof *zmax) : NULL;
-    uint8_t *zscanned = depth ? malloc((size_t)tx * (size_t)ty) : NULL;
-    uint8_t *pending = calloc((size_t)tx * (size_t)ty, 1);
-    if (!color || !pending || (fb->depth_bits > 0 && (!depth || !zmax || !zscanned)) ||
-        (fb->stencil_bits > 0 && !stencil)) {
-        free(color);
-        free(depth);
-        free(stencil);
-        free(zmax);
-        free(zscanned);
-        free(pending);
+    const size_t nt = (size_t)tx * (size_t)ty;
+    struct hgl_framebuffer s = *fb; /* (the new storage, fb's settings) */
+    s.color = calloc(n, 4);
+    s.depth = fb->depth_bits > 0 ? calloc(n, sizeof *s.depth) : NULL;
+    s.stencil = fb->stencil_bits > 0 ? calloc(n, 1) : NULL;
+    s.zmax = s.depth ? malloc(nt * sizeof *s.zmax) : NULL;
+    s.zscanned = s.depth ? malloc(nt) : NULL;
+    s.pending = calloc(nt, 1);
+    if (!s.color || !s.pending || (fb->depth_bits > 0 && (!s.depth || !s.zmax || !s.zscanned)) ||
+        (fb->stencil_bits > 0 && !s.stencil)) {
+        free_storage(&s);
         return false;
     }
-    memset(color, 0, n * 4);
     if (fb->no_alpha)
         for (size_t i = 0; i < n; i++)
-            color[4 * i + 3] = 255;
-    if (depth)
-        memset(depth, 0, n * sizeof *depth);
-    if (stencil)
-        memset(stencil, 0, n);
-    free(fb->color);
-    free(fb->depth);
-    free(fb->stencil);
-    free(fb->zmax);
-    free(fb->zscanned);
-    free(fb->pending);
-    fb->color = color;
-    fb->depth = depth;
-    fb->stencil = stencil;
-    fb->zmax = zmax;
-    fb->zscanned = zscanned;
-    fb->pending = pending;
-    fb->pend_any = 0;
-    fb->tiles_x = tx;
-    fb->tiles_y = ty;
-    fb->width = width;
-    fb->height = height;
+            s.color[4 * i + 3] = 255;
+    free_storage(fb);
+    s.pend_any = 0;
+    s.tiles_x = tx;
+    s.tiles_y = ty;
+    s.width = width;
+    s.height = height;
+    *fb = s;
     hgl_fb_hiz_reset(fb);
     return true;
 }
 
 void hgl_fb_free(struct hgl_framebuffer *fb)
 {
-    free(fb->color);
-    free(fb->depth);
-    free(fb->stencil);
-    free(fb->zmax);
-    free(fb->zscanned);
-    free(fb->pending);
+    free_storage(fb);
     fb->color = NULL;
     fb->depth = NULL;
     fb->stencil = NULL;
@@ -226,17 +210,12 @@ void hgl_fb_resolve_tile_bits(struct hgl_framebuffer *fb, int b, unsigned bits)
         hgl_fb_clear_stencil(fb, t, fb->pend_s, 0xffu);
 }
 
-void hgl_fb_resolve_tiles(struct hgl_framebuffer *fb, int b0, int b1, unsigned bits)
-{
-    for (int b = b0; b < b1; b++)
-        hgl_fb_resolve_tile(fb, b, bits);
-}
-
 void hgl_fb_resolve(struct hgl_framebuffer *fb, unsigned bits)
 {
     if (!(fb->pend_any & bits))
         return;
-    hgl_fb_resolve_tiles(fb, 0, fb->tiles_x * fb->tiles_y, bits);
+    for (int b = 0, n = fb->tiles_x * fb->tiles_y; b < n; b++)
+        hgl_fb_resolve_tile(fb, b, bits);
     fb->pend_any &= ~bits;
 }
 

@@ -95,8 +95,6 @@ static inline void hgl_fb_resolve_tile(struct hgl_framebuffer *fb, int b, unsign
     if (fb->pending[b] & bits)
         hgl_fb_resolve_tile_bits(fb, b, bits);
 }
-/* The same for tiles b0 .. b1 - 1. */
-void hgl_fb_resolve_tiles(struct hgl_framebuffer *fb, int b0, int b1, unsigned bits);
 /* The same for every tile: afterwards no tile is pending for bits. */
 void hgl_fb_resolve(struct hgl_framebuffer *fb, unsigned bits);
 /* pend_any made exact again (the rasterizer's threads resolve tiles but
