@@ -260,8 +260,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask)
         hgl_fb_hiz_cleared(fb, r, j.z);
     if (defer) {
         const uint8_t rgba[4] = {j.rgba[0], j.rgba[1], j.rgba[2], fb->no_alpha ? 255 : j.rgba[3]};
-        hgl_fb_defer_clear(fb, defer, rgba, hgl_fb_depth_value(fb, ctx->clear_depth),
-                           (uint8_t)ctx->clear_stencil);
+        hgl_fb_defer_clear(fb, defer, rgba, j.z, j.s);
     }
     if (mask & GL_ACCUM_BUFFER_BIT) /* nothing without one, as for any buffer */
         hgl_clear_accum(ctx, r);
