@@ -394,11 +394,63 @@ AVX2 static inline void ftex_sample_avx2(const struct hgl_teximage *im, bool lin
     }
 }
 
+/* hgl_to_float of four doubles: beyond the float range the infinity of
+ * its sign (where the conversion itself would round to FLT_MAX), NaN as
+ * NaN, the rest rounded to nearest as the conversion of one double is. */
+AVX2 static inline __m128 ftex_to_float4(__m256d d)
+{
+    const __m256d big = _mm256_set1_pd(FLT_MAX), nbig = _mm256_set1_pd(-FLT_MAX);
+    d = _mm256_blendv_pd(d, _mm256_set1_pd(INFINITY), _mm256_cmp_pd(d, big, _CMP_GT_OQ));
+    d = _mm256_blendv_pd(d, _mm256_set1_pd(-INFINITY), _mm256_cmp_pd(d, nbig, _CMP_LT_OQ));
+    return _mm256_cvtpd_ps(d);
+}
+
+/* hgl_ftex_setup: the same double operations, four at a time, and the
+ * same conversions. */
+AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
+                                        struct hgl_ftex_chunk *c)
+{
+    const int base = x0 & ~(HGL_CHUNK - 1);
+    c->off = x0 - base;
+    const double pxs = base + 0.5;
+    const __m256d px = _mm256_set1_pd(pxs);
+    /* the planes S, T, Q and the first edge at the group's first pixel */
+    const __m256d p = _mm256_add_pd(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->T[0], f->Q[0], f->a[0]), px),
+                                    _mm256_setr_pd(f->rs, f->rt, f->rq, f->r[0]));
+    const double E1 = f->a[1] * pxs + f->r[1], E2 = f->a[2] * pxs + f->r[2];
+    const double qp = _mm_cvtsd_f64(_mm256_extractf128_pd(p, 1));
+    const double E0 = _mm_cvtsd_f64(_mm_unpackhi_pd(_mm256_extractf128_pd(p, 1), _mm256_extractf128_pd(p, 1)));
+    const double nq = hgl_ftex_scale(qp);
+    const double ne = f->smooth ? hgl_ftex_scale(E0 + E1 + E2) : 1.0;
+    const __m256d vq = _mm256_set1_pd(nq), ve = _mm256_set1_pd(ne);
+    float v[16];
+    /* sp, tp, qp, S0; S1, T0, T1, Q0; Q1, e0, e1, e2; a0, a1, a2 */
+    _mm_storeu_ps(v, ftex_to_float4(_mm256_mul_pd(_mm256_blend_pd(p, _mm256_set1_pd(f->S[0]), 8), vq)));
+    _mm_storeu_ps(v + 4, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->S[1], f->T[0], f->T[1], f->Q[0]), vq)));
+    _mm_storeu_ps(v + 8, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[1], E0, E1, E2),
+                                                      _mm256_setr_pd(nq, ne, ne, ne))));
+    _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
+    c->sp = v[0];
+    c->tp = v[1];
+    c->qp = v[2];
+    c->S0 = v[3];
+    c->S1 = v[4];
+    c->T0 = v[5];
+    c->T1 = v[6];
+    c->Q0 = v[7];
+    c->Q1 = v[8];
+    for (int k = 0; k < 3; k++) {
+        c->e[k] = f->smooth ? v[9 + k] : 0.0f;
+        c->a[k] = f->smooth ? v[12 + k] : 0.0f;
+    }
+    hgl_ftex_setup_sampler(f, c);
+}
+
 AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov,
                            uint8_t *rgba)
 {
     struct hgl_ftex_chunk c;
-    hgl_ftex_setup(f, x0, &c);
+    ftex_setup_avx2(f, x0, &c);
     const struct hgl_sampler *sm = f->sm;
     const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
     const __m256 S0 = _mm256_set1_ps(c.S0), S1 = _mm256_set1_ps(c.S1), T0 = _mm256_set1_ps(c.T0),

@@ -124,6 +124,23 @@ static inline float hgl_ftex_lambda(const struct hgl_ftex_chunk *c, float ux, fl
     return l < c->lmax ? l : c->lmax;
 }
 
+/* The rest of hgl_ftex_setup, from the sampler and the planes' steps
+ * (the SIMD setups share it). */
+static inline void hgl_ftex_setup_sampler(const struct hgl_ftex_args *f, struct hgl_ftex_chunk *c)
+{
+    const struct hgl_sampler *sm = f->sm;
+    c->w = (float)sm->level[sm->base_level].width;
+    c->h = (float)sm->level[sm->base_level].height;
+    c->lmin = hgl_to_float(sm->min_lod);
+    c->lmax = hgl_to_float(sm->max_lod);
+    c->cmag = (float)hgl_texture_mag_c(sm);
+    c->affine = f->affine;
+    c->lam = 0.0f;
+    if (f->affine) { /* the derivatives of hgl_ftex_coords with Q_x = Q_y = 0, q = 1 */
+        c->lam = hgl_ftex_lambda(c, c->S0 * c->w, c->S1 * c->w, c->T0 * c->h, c->T1 * c->h);
+    }
+}
+
 /* The starting values are those of the first pixel of the aligned group of
  * HGL_CHUNK pixels that holds x0 (kernels.h: a chunk never leaves its
  * group), so that a pixel's value does not depend on where the chunk
@@ -152,17 +169,7 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
         c->e[k] = f->smooth ? hgl_to_float(E[k] * ne) : 0.0f;
         c->a[k] = f->smooth ? hgl_to_float(f->a[k] * ne) : 0.0f;
     }
-    const struct hgl_sampler *sm = f->sm;
-    c->w = (float)sm->level[sm->base_level].width;
-    c->h = (float)sm->level[sm->base_level].height;
-    c->lmin = hgl_to_float(sm->min_lod);
-    c->lmax = hgl_to_float(sm->max_lod);
-    c->cmag = (float)hgl_texture_mag_c(sm);
-    c->affine = f->affine;
-    c->lam = 0.0f;
-    if (f->affine) { /* the derivatives of hgl_ftex_coords with Q_x = Q_y = 0, q = 1 */
-        c->lam = hgl_ftex_lambda(c, c->S0 * c->w, c->S1 * c->w, c->T0 * c->h, c->T1 * c->h);
-    }
+    hgl_ftex_setup_sampler(f, c);
 }
 
 /* s/q, t/q and the clamped level of detail at step i of the chunk. */

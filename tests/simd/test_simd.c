@@ -26,6 +26,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -230,6 +231,21 @@ static void check_ftex(const struct hgl_kernels *k)
         const struct hgl_sampler sm = ftex_sampler(texels);
         struct hgl_ftex_args a;
         ftex_random_args(&a, &sm);
+        if (it % 16 == 0) {
+            /* q exactly 1 at every pixel and a plane at the edge of the
+             * float range: FLT_MAX, or a double just beyond it, which the
+             * setup takes to infinity although rounding would give FLT_MAX */
+            static const double edge[] = {FLT_MAX, FLT_MAX * (1.0 + 0x1p-30), FLT_MAX * (1.0 + 0x1p-23)};
+            const double e = (next() % 2 ? 1.0 : -1.0) * edge[next() % 3];
+            a.Q[0] = a.Q[1] = 0.0;
+            a.rq = 1.0;
+            switch (next() % 4) {
+            case 0: a.rs = e; break;
+            case 1: a.S[0] = 0.0; a.rt = e; break;
+            case 2: a.S[1] = e; break;
+            default: a.T[1] = e; break;
+            }
+        }
         /* a chunk within its aligned group (kernels.h) */
         const int x0 = (int)(next() % 1000), room = HGL_CHUNK - x0 % HGL_CHUNK;
         const int n = 1 + (int)(next() % (unsigned)room);
