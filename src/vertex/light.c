@@ -7,8 +7,9 @@
  *
  * with VP_i the unit vector from the vertex to light i (or the light's
  * direction for w = 0), h_i = VP_i + (0,0,1) or VP_i + VP_e for a local
- * viewer (normalised), f_i = 1 where n . VP_i != 0, att_i and spot_i as the
- * spec gives them.  The alpha of the result is the diffuse material alpha.
+ * viewer (normalised), f_i = 1 where (n . VP_i)+ != 0 (so only where
+ * n . VP_i > 0), att_i and spot_i as the spec gives them.  (x)+ is
+ * max(x, 0), the spec's clamped dot product.  The alpha of the result is the diffuse material alpha.
  */
 #include "light.h"
 
@@ -87,7 +88,9 @@ void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4
         double ndotvp = dot3(n, vp);
         double diff = ndotvp > 0.0 ? ndotvp : 0.0;
         double spec = 0.0;
-        if (ndotvp != 0.0) {
+        /* f_i: a light behind the surface gives it no highlight, even where
+         * the half vector is in front of it */
+        if (ndotvp > 0.0) {
             double h[3] = {vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]};
             normalize3(h);
             double nh = dot3(n, h);

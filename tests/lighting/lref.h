@@ -197,8 +197,9 @@ static inline unsigned lr_eval(const struct lr_model *m, int back, const double 
         if (fabs(ndvp) < 1e-12)
             flags |= LR_DEGENERATE;
         double diffuse = ndvp > 0.0 ? ndvp : 0.0;
-        /* f_i = 1 where n . VP_pli != 0 */
-        double f = ndvp != 0.0 ? 1.0 : 0.0;
+        /* f_i = 1 where n (.) VP_pli != 0, (.) being the dot product
+         * clamped at 0 (as in the diffuse term): where n . VP_pli > 0 */
+        double f = ndvp > 0.0 ? 1.0 : 0.0;
         /* h_i = VP_pli + VP_e (local viewer) or VP_pli + (0, 0, 1) */
         double ve[3] = {0.0, 0.0, 1.0}, dummy;
         if (m->local_viewer && !lr_unit_between(V, eye_point, ve, &dummy))

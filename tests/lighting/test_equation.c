@@ -203,8 +203,10 @@ static void test_shininess(void **state)
     assert_true(p > 1e-5 && p < 1e-3);
 }
 
-/* f_i = 1 where n . VP != 0 (2.13.1): a light slightly behind the surface
- * still gives specular light where n . h > 0, and no diffuse. */
+/* f_i = 1 where n (.) VP != 0, (.) the dot product clamped at 0 as in the
+ * diffuse term (2.13.1): a light slightly behind the surface gives no
+ * specular light even where n . h > 0, and no diffuse; the same light as
+ * far in front of it gives both. */
 static void test_f_i(void **state)
 {
     (void)state;
@@ -213,14 +215,18 @@ static void test_f_i(void **state)
     lr_set4(m.mat[0].dif, 1, 1, 1, 1);
     lr_set4(m.mat[0].spe, 1, 1, 1, 1);
     m.mat[0].shin = 1.0;
-    double a = 100.0 * LR_PI / 180.0; /* light 100 degrees from the normal */
-    lr_set4(m.light[0].pos, sin(a), 0, cos(a), 0);
     double V[4] = {0, 0, -3, 1};
     double n[3] = {0, 0, 1};
-    /* h = (sin a, 0, cos a + 1) normalised: n . h = cos(a / 2) */
-    double w = cos(a / 2.0);
+    double a = 100.0 * LR_PI / 180.0; /* light 100 degrees from the normal */
+    lr_set4(m.light[0].pos, sin(a), 0, cos(a), 0);
+    /* (h = (sin a, 0, cos a + 1) normalised: n . h = cos(a / 2) > 0) */
+    double none[4] = {0, 0, 0, 1};
+    check(&m, 0, V, n, none, "no specular with n . VP < 0");
+    a = 80.0 * LR_PI / 180.0;
+    lr_set4(m.light[0].pos, sin(a), 0, cos(a), 0);
+    double w = cos(a) + cos(a / 2.0);
     double want[4] = {w, w, w, 1};
-    check(&m, 0, V, n, want, "specular with n . VP < 0");
+    check(&m, 0, V, n, want, "diffuse and specular with n . VP > 0");
 }
 
 /* Attenuation applies to positional lights only; ambient is attenuated

@@ -736,6 +736,44 @@ static void test_shininess_and_viewer(void **state)
     assert_int_equal(lgl_check(g, TOL), 0);
 }
 
+/* A light just behind the surface, grazing it, seen from in front: the half
+ * vector is in front (n . h > 0) but n . VP < 0, so f_i = 0 and there is
+ * no highlight (spec 2.13.1: f_i = 1 only where the clamped n . VP is not
+ * 0).  The same light mirrored to just in front gives one, at shininess 1
+ * a large one: the probe can see it. */
+static void test_backlit_no_highlight(void **state)
+{
+    struct lgl *g = *state;
+    lgl_clear(g);
+    double I[16];
+    lr_identity(I);
+    lgl_modelview(g, I);
+    lgl_model_ambient(g, 0, 0, 0, 1);
+    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+    lgl_material4(g, GL_FRONT, GL_DIFFUSE, 0, 0, 0, 1);
+    lgl_material4(g, GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
+    lgl_material(g, GL_FRONT, GL_SHININESS, (double[]){1.0});
+    lgl_enable(g, GL_LIGHT0, 1);
+    const float n[3] = {0.0f, 0.0f, 1.0f};
+    double V[4], want[4];
+    for (int side = 0; side < 2; side++) {
+        /* directional: VP = (1, 0, -+0.1) / |.|, h = VP + (0, 0, 1) normalised */
+        const double z = side ? 0.1 : -0.1;
+        lgl_light4(g, 0, GL_POSITION, 1.0, 0.0, z, 0.0);
+        lgl_cell_point(1 + 2 * side, 1, -3.0, 1.0, V);
+        assert_int_equal(lgl_expect(g, V, n, 0, want), 0);
+        const double l = sqrt(1.0 + z * z), hx = 1.0 / l, hz = z / l + 1.0;
+        const double nh = hz / sqrt(hx * hx + hz * hz); /* n . h, by hand */
+        const double hand = side ? nh : 0.0;
+        for (int k = 0; k < 3; k++)
+            if (!(fabs(want[k] - hand) < 1e-6)) /* (the position went through floats) */
+                fail_msg("side %d: model %.9f, by hand %.9f", side, want[k], hand);
+        assert_int_equal(lgl_probe(g, 1 + 2 * side, 1, -3.0, 1.0, n, 0,
+                                   side ? "light in front" : "light behind"), 0);
+    }
+    assert_int_equal(lgl_check(g, TOL), 0);
+}
+
 /* ---- 11: the edge of a spotlight's cone ------------------------------------ */
 
 static void test_spot_cutoff_edge(void **state)
@@ -1355,6 +1393,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_eight_lights, setup, teardown),
         cmocka_unit_test_setup_teardown(test_ambient_emission, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shininess_and_viewer, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_backlit_no_highlight, setup, teardown),
         cmocka_unit_test_setup_teardown(test_spot_cutoff_edge, setup, teardown),
         cmocka_unit_test_setup_teardown(test_alpha, setup, teardown),
         cmocka_unit_test_setup_teardown(test_arrays, setup, teardown),
