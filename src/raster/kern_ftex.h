@@ -99,10 +99,9 @@ static inline float hgl_ftex_log2(float m)
     const uint32_t mb = (b & 0x7fffffu) | 0x3f800000u;
     float x;
     memcpy(&x, &mb, sizeof x);
-    if (x > HGL_FTEX_SQRT2) {
-        x = x * 0.5f;
-        e = e + 1;
-    }
+    const bool big = x > HGL_FTEX_SQRT2; /* (halved by a multiplication, no branch) */
+    x = x * (big ? 0.5f : 1.0f);
+    e = e + (int)big;
     const float z = (x - 1.0f) / (x + 1.0f), z2 = z * z;
     float l = (float)e + z * (HGL_FTEX_L1 + z2 * (HGL_FTEX_L3 + z2 * (HGL_FTEX_L5 + z2 * HGL_FTEX_L7)));
     if (!(m >= FLT_MIN))

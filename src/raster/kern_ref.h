@@ -21,11 +21,13 @@ static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
     const double E0 = c->a[0] * px + c->r[0];
     const double E1 = c->a[1] * px + c->r[1];
     const double E2 = c->a[2] * px + c->r[2];
-    if (E0 > c->band[0] && E1 > c->band[1] && E2 > c->band[2])
-        return 1;
-    if (E0 < -c->band[0] || E1 < -c->band[1] || E2 < -c->band[2])
-        return 0;
-    return 2;
+    /* (without branches: whether a pixel of a small triangle is inside is
+     * as good as random to a branch predictor) */
+    const unsigned in = (unsigned)(E0 > c->band[0]) & (unsigned)(E1 > c->band[1]) &
+                        (unsigned)(E2 > c->band[2]);
+    const unsigned out = (unsigned)(E0 < -c->band[0]) | (unsigned)(E1 < -c->band[1]) |
+                         (unsigned)(E2 < -c->band[2]);
+    return (uint8_t)(in | ((in | out) ^ 1u) << 1); /* 1 inside, 0 outside, else 2 */
 }
 
 /* The stored value of window depth v (d->dmax is d->max as a double). */
@@ -40,17 +42,25 @@ static inline uint32_t hgl_ref_depth_value(const struct hgl_depth_args *d, int x
     return hgl_ref_depth_of(d, (d->za * px + d->rz) * d->scale + d->offset + d->toffset);
 }
 
-/* One pixel of the depth stage (cov[i] must be 1): true when it passes. */
-static inline bool hgl_ref_depth(const struct hgl_depth_args *d, int x, uint32_t *zrow)
+/* One pixel of the depth stage where on (else nothing, and 0): 1 when it
+ * passes.  (Without a branch on the test: the stored value is written
+ * back where it fails.) */
+static inline unsigned hgl_ref_depth_on(const struct hgl_depth_args *d, int x, uint32_t *zrow,
+                                        unsigned on)
 {
     const uint32_t z = hgl_ref_depth_value(d, x), stored = zrow[x];
     const unsigned rel = (unsigned)(z < stored) | (unsigned)(z == stored) << 1 |
                          (unsigned)(z > stored) << 2;
-    if (!(d->func & rel))
-        return false;
+    const unsigned pass = on & (unsigned)((d->func & rel) != 0);
     if (d->write)
-        zrow[x] = z;
-    return true;
+        zrow[x] = pass ? z : stored;
+    return pass;
+}
+
+/* One pixel of the depth stage (cov[i] must be 1): true when it passes. */
+static inline bool hgl_ref_depth(const struct hgl_depth_args *d, int x, uint32_t *zrow)
+{
+    return hgl_ref_depth_on(d, x, zrow, 1u) != 0;
 }
 
 static inline uint8_t hgl_ref_unorm8(double c)

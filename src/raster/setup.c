@@ -240,7 +240,9 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
     const struct hgl_rvertex *vs[3] = {v0, v1, v2};
     double(*V)[3] = tri->v;
     const double det = tri->det;
-    double s = det > 0.0 ? 1.0 : -1.0;
+    /* (det is not 0: setup_box refused that; and the facing of a small
+     * triangle is as good as random to a branch predictor) */
+    const double s = copysign(1.0, det);
     for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++)
             tri->e[i][k] *= s;

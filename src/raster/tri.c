@@ -487,8 +487,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
                 int pass = 0;
                 if (short_span) {
                     for (int i = 0; i < n; i++)
-                        if (cov[i])
-                            pass += cov[i] = hgl_ref_depth(&da, x0 + i, fb->depth + row);
+                        pass += cov[i] =
+                            (uint8_t)hgl_ref_depth_on(&da, x0 + i, fb->depth + row, cov[i]);
                 } else {
                     pass = K->depth(&da, x0, n, cov, fb->depth + row);
                 }
