@@ -6,10 +6,11 @@
  *  - smooth objects are drawn in patches, each with an id of its own, so
  *    that an object hiding part of itself does so across a patch boundary,
  *    which the comparison skips;
- *  - lights stay within about 60 degrees of the viewing direction, as seen
- *    from the objects: where n . VP < 0 the spec's f_i = 1 still allows a
- *    specular term (n . h)^s, which Mesa drops; with the eye and the light
- *    on the same side that term is below (sin 30)^s, nothing at s >= 20;
+ *  - one scene (backlit_sphere) lights a sphere from behind and to the side
+ *    with a broad highlight: where n . VP < 0 but n . h > 0 the spec's f_i
+ *    (1 only where the clamped n . VP is not 0) leaves no specular term, as
+ *    Mesa has it (with the term, 15352 of the pixels compared differ from
+ *    Mesa's, by up to 157 steps of 8 bits);
  *  - spotlights fade out (exponent) before their cutoff, or have cutoff 90,
  *    so that a vertex classified differently at the edge of the cone would
  *    change nothing visible.
@@ -208,6 +209,26 @@ static void scene_sphere_three_lights(void)
     glTranslated(0.0, 0.0, -6.0);
     glRotated(20.0, 1.0, 0.0, 0.0);
     glScaled(1.9, 1.9, 1.9);
+    sc_enable(GL_RESCALE_NORMAL);
+    sphere(1, 8, 4, 6, 5, 0);
+}
+
+/* A directional light from the right and behind the sphere, a low
+ * shininess: the vertices just past the light's terminator, which face the
+ * viewer, have n . VP < 0 and n . h > 0 (see the top of the file). */
+static void scene_backlit_sphere(void)
+{
+    begin_scene();
+    sc_light(GL_LIGHT0, GL_POSITION, 1.0f, 0.3f, -0.5f, 0.0f);
+    sc_light(GL_LIGHT0, GL_DIFFUSE, 0.6f, 0.6f, 0.5f, 1);
+    sc_light(GL_LIGHT0, GL_SPECULAR, 1.0f, 0.9f, 0.8f, 1);
+    sc_enable(GL_LIGHT0);
+    sc_material(GL_FRONT, GL_AMBIENT, 0.2f, 0.2f, 0.2f, 1);
+    sc_material(GL_FRONT, GL_DIFFUSE, 0.5f, 0.6f, 0.7f, 1);
+    sc_material(GL_FRONT, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1);
+    sc_material(GL_FRONT, GL_SHININESS, 2.0f, 0, 0, 0);
+    glTranslated(0.0, 0.0, -6.0);
+    glScaled(2.0, 2.0, 2.0);
     sc_enable(GL_RESCALE_NORMAL);
     sphere(1, 8, 4, 6, 5, 0);
 }
@@ -503,6 +524,7 @@ static const struct {
     void (*draw)(void);
 } table[] = {
     {"sphere_three_lights", scene_sphere_three_lights},
+    {"backlit_sphere", scene_backlit_sphere},
     {"local_viewer", scene_local_viewer},
     {"two_sided_tube", scene_two_sided_tube},
     {"color_material", scene_color_material},
