@@ -273,9 +273,11 @@ struct draw_job {
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
-    bool seq;                     /* GL_TRIANGLES: triangle t is vertices 3t, 3t + 1 and
-                                     3t + 2 (through remap), the last provoking, as
-                                     hgl_assemble makes them; batch_idx is not used */
+    bool seq;                     /* GL_TRIANGLES: triangle t is vertices f + 3t, f + 3t + 1
+                                     and f + 3t + 2 (through remap; f is seq_first), the
+                                     last provoking, as hgl_assemble makes them;
+                                     batch_idx is not used */
+    size_t seq_first;
 };
 
 static struct hgl_pool *pool(struct hgl_context *ctx)
@@ -303,18 +305,25 @@ static void transform_job(void *arg, int index, int count)
     }
 }
 
+/* The vertices of triangle t of the batch, the provoking one last (seq:
+ * made in seq). */
+static inline const size_t *tri_vertices(const struct draw_job *j, size_t t, size_t seq[4])
+{
+    if (!j->seq)
+        return j->ctx->batch_idx[t];
+    const size_t v = j->seq_first + 3 * t;
+    for (size_t k = 0; k < 3; k++)
+        seq[k] = j->remap ? j->remap[v + k] : v + k;
+    seq[3] = seq[2];
+    return seq;
+}
+
 /* Set up triangle t of the batch into p; false when it draws nothing. */
 static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
 {
     const struct hgl_rvertex *rv = j->ctx->rverts;
     size_t seq[4];
-    const size_t *i = j->ctx->batch_idx[t];
-    if (j->seq) {
-        for (int k = 0; k < 3; k++)
-            seq[k] = j->remap ? j->remap[3 * t + (size_t)k] : 3 * t + (size_t)k;
-        seq[3] = seq[2];
-        i = seq;
-    }
+    const size_t *i = tri_vertices(j, t, seq);
     return hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], p) &&
            hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
 }
@@ -468,7 +477,8 @@ static bool small_batch(const struct draw_job *j)
     size_t area = 0;
     struct hgl_prepared p;
     for (size_t t = 0; t < j->ntris && area < PARALLEL_MIN_AREA; t++) {
-        const size_t *i = j->ctx->batch_idx[t];
+        size_t seq[4];
+        const size_t *i = tri_vertices(j, t, seq);
         if (hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &p))
             area += (size_t)(p.tri.box.x1 - p.tri.box.x0) * (size_t)(p.tri.box.y1 - p.tri.box.y0);
     }
@@ -765,6 +775,16 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
             ctx->cap_poly_idx = n;
         }
         draw_unfilled(&job, prim, n);
+    } else if (prim == HGL_PRIM_TRIANGLES && !st.polygon_smooth) {
+        /* independent triangles: batch after batch straight from the
+         * sequence, without assembling them one by one on this thread */
+        job.seq = true;
+        for (size_t f = 0; f + 3 <= n; f += 3 * (size_t)BATCH) {
+            const size_t left = (n - f) / 3;
+            job.seq_first = f;
+            job.ntris = left < BATCH ? left : BATCH;
+            flush_batch(&job);
+        }
     } else {
         hgl_assemble(prim, n, emit_triangle, &job);
         flush_batch(&job);

@@ -4,7 +4,9 @@
  * draw must give the same color and depth buffers with 1, 2 and 3 threads
  * (spec appendix A, repeatability), and the same as the elements given one
  * by one with glArrayElement between glBegin and glEnd (spec 2.8 defines
- * glDrawArrays and glDrawElements so).  The current attributes after the
+ * glDrawArrays and glDrawElements so; filled GL_TRIANGLES there as one
+ * three-vertex fan each, which hgl assembles, where it draws independent
+ * triangles in batches straight from the vertex sequence).  The current attributes after the
  * draw are checked against what was set before it; the current index, which
  * the index array sets element by element, is the last element's.  Draws
  * longer than 12288 elements of independent primitives go through in
@@ -185,6 +187,17 @@ static void draw(enum scene sc, bool immediate, struct result *r)
             glDrawArrays(mode, 3 * 4001, count - 3 * 4001);
         } else
             glDrawArrays(mode, 0, count);
+    } else if (mode == GL_TRIANGLES && sc != OUTLINES) {
+        /* each filled triangle a fan of its own, the same triangle with
+         * the same provoking vertex (spec 2.6.1): through the assembler,
+         * not the batches straight from the sequence that every
+         * GL_TRIANGLES draw takes (src/api/draw.c) */
+        for (GLsizei k = 0; k + 3 <= count; k += 3) {
+            glBegin(GL_TRIANGLE_FAN);
+            for (GLsizei v = k; v < k + 3; v++)
+                glArrayElement(elements ? (GLint)grid_idx[v] : v);
+            glEnd();
+        }
     } else {
         glBegin(mode);
         for (GLsizei k = 0; k < count; k++)
