@@ -418,8 +418,8 @@ AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
     const __m256d p = _mm256_add_pd(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->T[0], f->Q[0], f->a[0]), px),
                                     _mm256_setr_pd(f->rs, f->rt, f->rq, f->r[0]));
     const double E1 = f->a[1] * pxs + f->r[1], E2 = f->a[2] * pxs + f->r[2];
-    const double qp = _mm_cvtsd_f64(_mm256_extractf128_pd(p, 1));
-    const double E0 = _mm_cvtsd_f64(_mm_unpackhi_pd(_mm256_extractf128_pd(p, 1), _mm256_extractf128_pd(p, 1)));
+    const __m128d hi = _mm256_extractf128_pd(p, 1);
+    const double qp = _mm_cvtsd_f64(hi), E0 = _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi));
     const double nq = hgl_ftex_scale(qp);
     const double ne = f->smooth ? hgl_ftex_scale(E0 + E1 + E2) : 1.0;
     const __m256d vq = _mm256_set1_pd(nq), ve = _mm256_set1_pd(ne);

@@ -8,8 +8,9 @@
  * with VP_i the unit vector from the vertex to light i (or the light's
  * direction for w = 0), h_i = VP_i + (0,0,1) or VP_i + VP_e for a local
  * viewer (normalised), f_i = 1 where (n . VP_i)+ != 0 (so only where
- * n . VP_i > 0), att_i and spot_i as the spec gives them.  (x)+ is
- * max(x, 0), the spec's clamped dot product.  The alpha of the result is the diffuse material alpha.
+ * n . VP_i > 0), att_i and spot_i as the spec gives them; (x)+ is
+ * max(x, 0), the spec's clamped dot product.  The alpha of the result is
+ * the diffuse material alpha.
  */
 #include "light.h"
 
