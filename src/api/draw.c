@@ -273,6 +273,8 @@ struct draw_job {
     size_t ntris;                 /* the batch */
     const uint32_t *remap;        /* the assembler's vertex k is rverts[remap[k]] (or k) */
     bool stipple_each;            /* GL_LINES: the stipple restarts at each segment */
+    bool fused;                   /* seq without remap, untransformed: each chunk's
+                                     vertices are transformed as it is set up */
     bool seq;                     /* GL_TRIANGLES: triangle t is vertices f + 3t, f + 3t + 1
                                      and f + 3t + 2 (through remap; f is seq_first), the
                                      last provoking, as hgl_assemble makes them;
@@ -285,11 +287,9 @@ static struct hgl_pool *pool(struct hgl_context *ctx)
     return hgl_pool_get(&ctx->pool, &ctx->pool_threads);
 }
 
-static void transform_job(void *arg, int index, int count)
+/* Transform vertices lo .. hi - 1 of the job into rverts. */
+static void transform_range(const struct draw_job *j, size_t lo, size_t hi)
 {
-    const struct draw_job *j = arg;
-    size_t lo, hi;
-    hgl_pool_range(j->n, index, count, &lo, &hi);
     struct hgl_vertex made[HGL_SOURCE_RUN];
     for (size_t i = lo; i < hi;) {
         const size_t end = !j->src || hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN;
@@ -303,6 +303,22 @@ static void transform_job(void *arg, int index, int count)
             hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
         }
     }
+}
+
+static void transform_job(void *arg, int index, int count)
+{
+    const struct draw_job *j = arg;
+    size_t lo, hi;
+    hgl_pool_range(j->n, index, count, &lo, &hi);
+    transform_range(j, lo, hi);
+}
+
+/* fused: the vertices of triangles t0 .. t1 - 1, which no other triangle
+ * shares, transformed by the thread that sets them up, just before */
+static void transform_tris(const struct draw_job *j, size_t t0, size_t t1)
+{
+    const size_t lo = j->seq_first + 3 * t0, hi = j->seq_first + 3 * t1;
+    transform_range(j, lo, hi < j->n ? hi : j->n);
 }
 
 /* The vertices of triangle t of the batch, the provoking one last (seq:
@@ -380,6 +396,8 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     const size_t t0 = c * SETUP_CHUNK, t1 = chunk_end(j, c);
     struct tile_span span[SETUP_CHUNK];
     int lo = nt, hi = -1;
+    if (j->fused)
+        transform_tris(j, t0, t1);
     for (size_t t = t0; t < t1; t++) {
         struct tile_span *s = &span[t - t0];
         *s = (struct tile_span){0, 0, 0};
@@ -417,10 +435,15 @@ static void raster_job(void *arg, int index, int count)
     (void)index;
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
-        for (size_t t = 0; t < j->ntris; t++)
-            if (prepare(j, t, &p))
-                hgl_raster_prepared(j->st, &ctx->fb, &p,
-                                    (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
+        for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
+            const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
+            if (j->fused)
+                transform_tris(j, t0, t1);
+            for (size_t t = t0; t < t1; t++)
+                if (prepare(j, t, &p))
+                    hgl_raster_prepared(j->st, &ctx->fb, &p,
+                                        (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
+        }
         return;
     }
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
@@ -456,15 +479,18 @@ static void raster_job(void *arg, int index, int count)
 }
 
 /* GL_TRIANGLES of one batch (seq) in one run of the pool: the vertices
- * transformed, and after a barrier the triangles set up, binned and drawn
- * as raster_job draws a batch, with no assembling on the calling thread in
- * between (which would leave the workers idle while it runs). */
+ * transformed, and after a barrier (none when fused: each chunk's own
+ * vertices, transformed as it is set up) the triangles set up, binned and
+ * drawn as raster_job draws a batch, with no assembling on the calling
+ * thread in between (which would leave the workers idle while it runs). */
 static void transform_raster_job(void *arg, int index, int count)
 {
     const struct draw_job *j = arg;
-    transform_job(arg, index, count);
-    if (count > 1)
-        hgl_pool_barrier(j->ctx->pool);
+    if (!j->fused) {
+        transform_job(arg, index, count);
+        if (count > 1)
+            hgl_pool_barrier(j->ctx->pool);
+    }
     raster_job(arg, index, count);
 }
 
@@ -745,15 +771,22 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     /* Filled GL_TRIANGLES of one batch, enough of them for the workers:
      * transformed, assembled and drawn in one run (transform_raster_job). */
     struct hgl_pool *pl = pool(ctx);
-    if (prim == HGL_PRIM_TRIANGLES && pl && !st.polygon_smooth && ctx->polygon_mode[0] == GL_FILL &&
-        ctx->polygon_mode[1] == GL_FILL && n / 3 >= PARALLEL_MIN_TRIS && n / 3 <= BATCH &&
+    const bool fill_tris = prim == HGL_PRIM_TRIANGLES && !st.polygon_smooth &&
+                           ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
+    /* Without a remap no two triangles share a vertex: each chunk of them
+     * is transformed by the thread that sets it up, as it does (fused),
+     * with no barrier in between, and from its own cache. */
+    if (fill_tris && pl && n / 3 >= PARALLEL_MIN_TRIS && n / 3 <= BATCH &&
         nv >= 4 * PARALLEL_MIN_TRIS && bins_for_run(ctx)) {
         job.seq = true;
+        job.fused = !remap;
         job.ntris = n / 3;
         hgl_pool_run(pl, transform_raster_job, &job);
         return;
     }
-    if (nv >= 4 * PARALLEL_MIN_TRIS)
+    if (fill_tris && !pl && !remap)
+        job.fused = true; /* (the batches below transform their chunks) */
+    else if (nv >= 4 * PARALLEL_MIN_TRIS)
         hgl_pool_run(pl, transform_job, &job);
     else
         transform_job(&job, 0, 1);
