@@ -576,7 +576,9 @@ static void flush_batch(struct draw_job *j)
         return;
     struct hgl_pool *pl = pool(ctx);
     hgl_fb_settle(&ctx->fb); /* (so that a batch after every tile is drawn into checks none) */
-    if (pl && !small_batch(j) && bins_for_run(ctx)) {
+    /* (small_batch reads the vertices, which a fused batch has yet to
+     * transform) */
+    if (pl && (j->fused || !small_batch(j)) && bins_for_run(ctx)) {
         hgl_pool_run(pl, raster_job, j);
     } else {
         raster_job(j, 0, 1); /* (also if the bins could not be allocated) */
