@@ -27,6 +27,19 @@ static int teardown(void **state)
     return 0;
 }
 
+/* A cleared window under the identity modelview, with no ambient light
+ * anywhere: the scene ambient and the front material's ambient 0, so that
+ * a probe sees only what its test sets up. */
+static void dark_start(struct lgl *g)
+{
+    lgl_clear(g);
+    double I[16];
+    lr_identity(I);
+    lgl_modelview(g, I);
+    lgl_model_ambient(g, 0, 0, 0, 1);
+    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+}
+
 /* A random rigid-ish transform: rotation, optional scale, translation. */
 static void rand_matrix(uint64_t *s, int scale_kind, double m[16])
 {
@@ -690,12 +703,7 @@ static void test_ambient_emission(void **state)
 static void test_shininess_and_viewer(void **state)
 {
     struct lgl *g = *state;
-    lgl_clear(g);
-    double I[16];
-    lr_identity(I);
-    lgl_modelview(g, I);
-    lgl_model_ambient(g, 0, 0, 0, 1);
-    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+    dark_start(g);
     lgl_material4(g, GL_FRONT, GL_DIFFUSE, 0, 0, 0, 1);
     lgl_material4(g, GL_FRONT, GL_SPECULAR, 0.9, 0.6, 0.3, 1);
     lgl_light4(g, 0, GL_POSITION, 0.0, 1.0, 2.0, 0.0);
@@ -744,12 +752,7 @@ static void test_shininess_and_viewer(void **state)
 static void test_backlit_no_highlight(void **state)
 {
     struct lgl *g = *state;
-    lgl_clear(g);
-    double I[16];
-    lr_identity(I);
-    lgl_modelview(g, I);
-    lgl_model_ambient(g, 0, 0, 0, 1);
-    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+    dark_start(g);
     lgl_material4(g, GL_FRONT, GL_DIFFUSE, 0, 0, 0, 1);
     lgl_material4(g, GL_FRONT, GL_SPECULAR, 1, 1, 1, 1);
     lgl_material(g, GL_FRONT, GL_SHININESS, (double[]){1.0});
@@ -779,12 +782,7 @@ static void test_backlit_no_highlight(void **state)
 static void test_spot_cutoff_edge(void **state)
 {
     struct lgl *g = *state;
-    lgl_clear(g);
-    double I[16];
-    lr_identity(I);
-    lgl_modelview(g, I);
-    lgl_model_ambient(g, 0, 0, 0, 1);
-    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+    dark_start(g);
     lgl_material4(g, GL_FRONT, GL_DIFFUSE, 1, 1, 1, 1);
     static const double cutoffs[4] = {10.0, 30.0, 60.0, 90.0};
     static const double exps[4] = {0.0, 2.0, 1.0, 0.0};
@@ -995,12 +993,7 @@ static void test_integer_normals(void **state)
 static void test_matrix_commands(void **state)
 {
     struct lgl *g = *state;
-    lgl_clear(g);
-    double I[16];
-    lr_identity(I);
-    lgl_modelview(g, I);
-    lgl_model_ambient(g, 0, 0, 0, 1);
-    lgl_material4(g, GL_FRONT, GL_AMBIENT, 0, 0, 0, 1);
+    dark_start(g);
     lgl_material4(g, GL_FRONT, GL_DIFFUSE, 0.3, 0.4, 0.5, 1);
     lgl_material4(g, GL_FRONT, GL_SPECULAR, 0.2, 0.2, 0.2, 1);
     lgl_material(g, GL_FRONT, GL_SHININESS, (double[]){4.0});
