@@ -771,7 +771,7 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .src = src,
                            .src_arg = src_arg, .n = nv, .remap = remap};
     /* Filled GL_TRIANGLES of one batch, enough of them for the workers:
-     * transformed, assembled and drawn in one run (transform_raster_job). */
+     * transformed, set up and drawn in one run (transform_raster_job). */
     struct hgl_pool *pl = pool(ctx);
     const bool fill_tris = prim == HGL_PRIM_TRIANGLES && !st.polygon_smooth &&
                            ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
@@ -810,7 +810,7 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
             ctx->cap_poly_idx = n;
         }
         draw_unfilled(&job, prim, n);
-    } else if (prim == HGL_PRIM_TRIANGLES && !st.polygon_smooth) {
+    } else if (fill_tris) {
         /* independent triangles: batch after batch straight from the
          * sequence, without assembling them one by one on this thread */
         job.seq = true;
