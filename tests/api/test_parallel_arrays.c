@@ -6,11 +6,12 @@
  * by one with glArrayElement between glBegin and glEnd (spec 2.8 defines
  * glDrawArrays and glDrawElements so; filled GL_TRIANGLES there as one
  * three-vertex fan each, which hgl assembles, where it draws independent
- * triangles in batches straight from the vertex sequence).  The current attributes after the
- * draw are checked against what was set before it; the current index, which
- * the index array sets element by element, is the last element's.  Draws
- * longer than 12288 elements of independent primitives go through in
- * pieces (src/api/arrays.c): the arrays scenes here are longer.
+ * triangles in batches straight from the vertex sequence).  The current
+ * attributes after the draw are checked against what was set before it;
+ * the current index, which the index array sets element by element, is
+ * the last element's.  Draws longer than 12288 elements of independent
+ * primitives go through in pieces (src/api/arrays.c): the arrays scenes
+ * here are longer.
  */
 #include "api_util.h"
 
