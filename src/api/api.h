@@ -39,8 +39,14 @@ void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct 
  * == n). */
 #define HGL_SOURCE_RUN 32
 typedef void (*hgl_vertex_fn)(void *arg, size_t lo, size_t hi, struct hgl_vertex *out);
-void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn, void *arg,
-                      size_t nv, const uint32_t *remap, size_t n);
+/* plain, if not NULL: the same vertices transformed, plain(arg, vs, lo,
+ * hi, out) giving what fn and hgl_transform_vertex would, called instead of
+ * them where hgl_transform_plain_ok(vs). */
+struct hgl_vertex_state;
+typedef void (*hgl_plain_fn)(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t hi,
+                             struct hgl_rvertex *out);
+void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn,
+                      hgl_plain_fn plain, void *arg, size_t nv, const uint32_t *remap, size_t n);
 
 /* Append a vertex with the current color to the glBegin/glEnd buffer. */
 void hgl_emit_vertex(struct hgl_context *ctx, double x, double y, double z, double w);

@@ -13,6 +13,7 @@
 #include "api/dlist.h"
 #include "math/convert.h"
 #include "raster/pool.h"
+#include "vertex/transform.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -676,6 +677,42 @@ static void element_vertices(void *arg, size_t lo, size_t hi, struct hgl_vertex 
     }
 }
 
+/* element_vertices transformed (hgl_plain_fn), for arrays that are plain
+ * (plain_arrays): each element's position, color and texture coordinates
+ * read where they are, or the current color and texture coordinates for a
+ * disabled array. */
+static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t hi,
+                          struct hgl_rvertex *out)
+{
+    const struct element_source *e = arg;
+    const struct hgl_context *ctx = e->ctx;
+    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
+                           *ta = &ctx->texcoord_array;
+    const size_t n = hi - lo;
+    const void *pos[HGL_SOURCE_RUN], *col[HGL_SOURCE_RUN], *tex[HGL_SOURCE_RUN];
+    for (size_t k = 0; k < n; k++) {
+        const size_t i =
+            e->elem ? e->elem[lo + k] : draw_element(e->indices, e->itype, e->first, lo + k);
+        pos[k] = element_at(pa, e->st.pos, i);
+        col[k] = ca->enabled ? element_at(ca, e->st.color, i) : ctx->current_color;
+        tex[k] = ta->enabled ? element_at(ta, e->st.tex, i) : ctx->current_texcoord;
+    }
+    hgl_transform_plain(vs, n, pos, col, !ca->enabled || ca->size == 4, tex,
+                        !ta->enabled || ta->size == 4, out);
+}
+
+/* Are the arrays of a sourced draw plain for element_plain: float x, y, z
+ * positions, float RGB or RGBA colors, float s, t or s, t, r, q texture
+ * coordinates (or disabled arrays)? */
+static bool plain_arrays(const struct hgl_context *ctx)
+{
+    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
+                           *ta = &ctx->texcoord_array;
+    return pa->type == GL_FLOAT && pa->size == 3 &&
+           (!ca->enabled || (ca->type == GL_FLOAT && (ca->size == 3 || ca->size == 4))) &&
+           (!ta->enabled || (ta->type == GL_FLOAT && (ta->size == 2 || ta->size == 4)));
+}
+
 /* Can a draw of prim make its vertices on demand? */
 static bool can_source(const struct hgl_context *ctx, enum hgl_prim prim)
 {
@@ -715,7 +752,8 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
     if (can_source(ctx, prim)) {
         struct element_source src = {ctx, NULL, 0, 0, elem, st};
         leave_current(ctx, count, indices, itype, 0);
-        hgl_draw_sourced(ctx, prim, element_vertices, &src, nv, remap, count);
+        hgl_draw_sourced(ctx, prim, element_vertices, plain_arrays(ctx) ? element_plain : NULL,
+                         &src, nv, remap, count);
         return true;
     }
     /* lit (can_source refused), each unique vertex once, in parallel */
@@ -801,7 +839,8 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         const size_t f = indices ? 0 : first + k;
         if (source) {
             struct element_source src = {ctx, ix, itype, f, NULL, st};
-            hgl_draw_sourced(ctx, prim, element_vertices, &src, m, NULL, m);
+            hgl_draw_sourced(ctx, prim, element_vertices,
+                             plain_arrays(ctx) ? element_plain : NULL, &src, m, NULL, m);
         } else {
             struct gather_job job = {ctx, m, f, ix, itype, slot, st, nm};
             hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);

@@ -268,6 +268,7 @@ struct draw_job {
     const struct hgl_vertex_state *vs;
     const struct hgl_vertex *v;   /* transform: n input vertices */
     hgl_vertex_fn src;            /* or, with no v, vertices made by src(src_arg, lo, hi, out) */
+    hgl_plain_fn plain;           /* and transformed by plain, if not NULL (hgl_draw_sourced) */
     void *src_arg;
     size_t n;
     size_t ntris;                 /* the batch */
@@ -291,6 +292,12 @@ static struct hgl_pool *pool(struct hgl_context *ctx)
 static void transform_range(const struct draw_job *j, size_t lo, size_t hi)
 {
     struct hgl_vertex made[HGL_SOURCE_RUN];
+    if (j->plain) {
+        for (size_t i = lo; i < hi; i += HGL_SOURCE_RUN)
+            j->plain(j->src_arg, j->vs, i, hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN,
+                     &j->ctx->rverts[i]);
+        return;
+    }
     for (size_t i = lo; i < hi;) {
         const size_t end = !j->src || hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN;
         const struct hgl_vertex *v = made;
@@ -743,8 +750,8 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim)
  * remap or a src only where hgl_draw_can_index, so only the filled
  * polygons' path reads them). */
 static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
-                             const struct hgl_vertex *v, hgl_vertex_fn src, void *src_arg,
-                             size_t nv, const uint32_t *remap, size_t n)
+                             const struct hgl_vertex *v, hgl_vertex_fn src, hgl_plain_fn plain,
+                             void *src_arg, size_t nv, const uint32_t *remap, size_t n)
 {
     if (n < (prim == HGL_PRIM_POINTS ? 1u : hgl_prim_is_polygon(prim) ? 3u : 2u) || !ctx->fb.color)
         return;
@@ -769,6 +776,7 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
     struct hgl_vertex_state vs;
     derive_vertex_state(ctx, st.sampler != NULL, &vs);
     struct draw_job job = {.ctx = ctx, .st = &st, .vs = &vs, .v = v, .src = src,
+                           .plain = hgl_transform_plain_ok(&vs) ? plain : NULL,
                            .src_arg = src_arg, .n = nv, .remap = remap};
     /* Filled GL_TRIANGLES of one batch, enough of them for the workers:
      * transformed, set up and drawn in one run (transform_raster_job). */
@@ -833,17 +841,17 @@ void hgl_draw_vertices(struct hgl_context *ctx, enum hgl_prim prim, const struct
         hgl_select_feedback_vertices(ctx, prim, v, n);
         return;
     }
-    draw_transformed(ctx, prim, v, NULL, NULL, n, NULL, n);
+    draw_transformed(ctx, prim, v, NULL, NULL, NULL, n, NULL, n);
 }
 
 void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct hgl_vertex *v,
                       size_t nv, const uint32_t *remap, size_t n)
 {
-    draw_transformed(ctx, prim, v, NULL, NULL, nv, remap, n);
+    draw_transformed(ctx, prim, v, NULL, NULL, NULL, nv, remap, n);
 }
 
-void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn, void *arg,
-                      size_t nv, const uint32_t *remap, size_t n)
+void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn,
+                      hgl_plain_fn plain, void *arg, size_t nv, const uint32_t *remap, size_t n)
 {
-    draw_transformed(ctx, prim, NULL, fn, arg, nv, remap, n);
+    draw_transformed(ctx, prim, NULL, fn, plain, arg, nv, remap, n);
 }

@@ -46,15 +46,23 @@ static void sphere_map(const double eye[4], const double n[3], double *s, double
  * sign).  The result is a float already, as hgl_to_float would leave it.
  * False for a coordinate that is not finite (0 inf is NaN: the full
  * product then). */
-static bool identity_texcoords(const float tc[4], float out[4])
-{
 #if defined(__SSE2__)
+/* identity_texcoords of the four lanes of t */
+static inline bool identity_texcoords_sse2(__m128 t, float out[4])
+{
     /* the same tests four lanes at once: t - t is 0 for each finite t */
-    const __m128 t = _mm_loadu_ps(tc), zero = _mm_setzero_ps();
+    const __m128 zero = _mm_setzero_ps();
     if (_mm_movemask_ps(_mm_cmpneq_ps(_mm_sub_ps(t, t), zero)))
         return false;
     _mm_storeu_ps(out, _mm_movemask_ps(t) == 15 ? t : _mm_add_ps(t, zero));
     return true;
+}
+#endif
+
+static bool identity_texcoords(const float tc[4], float out[4])
+{
+#if defined(__SSE2__)
+    return identity_texcoords_sse2(_mm_loadu_ps(tc), out);
 #else
     if (!hgl_finite4f(tc))
         return false;
@@ -78,13 +86,12 @@ static bool identity_texcoords(const float tc[4], float out[4])
  * for bit (tests/raster/test_matrix.c).  A coordinate beyond the float
  * range, which the conversion would round to FLT_MAX rather than to
  * infinity, goes through hgl_to_float. */
-static inline void clip_and_colors(const double m[16], const struct hgl_vertex_in *in,
-                                   struct hgl_rvertex *out)
-{
 #if defined(__SSE2__)
-    const double *o = in->obj;
-    const __m128d x = _mm_set1_pd(o[0]), y = _mm_set1_pd(o[1]), z = _mm_set1_pd(o[2]),
-                  w = _mm_set1_pd(o[3]);
+/* The clip coordinates of clip_and_colors from the object coordinates x,
+ * y, z, w, each in both lanes. */
+static inline void clip_sse2(const double m[16], __m128d x, __m128d y, __m128d z, __m128d w,
+                             struct hgl_rvertex *out)
+{
     const __m128d lo = _mm_add_pd(
         _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(m + 0), x), _mm_mul_pd(_mm_loadu_pd(m + 4), y)),
                    _mm_mul_pd(_mm_loadu_pd(m + 8), z)),
@@ -105,6 +112,15 @@ static inline void clip_and_colors(const double m[16], const struct hgl_vertex_i
     } else {
         _mm_storeu_ps(out->clip, _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)));
     }
+}
+#endif
+
+static inline void clip_and_colors(const double m[16], const struct hgl_vertex_in *in,
+                                   struct hgl_rvertex *out)
+{
+#if defined(__SSE2__)
+    const double *o = in->obj;
+    clip_sse2(m, _mm_set1_pd(o[0]), _mm_set1_pd(o[1]), _mm_set1_pd(o[2]), _mm_set1_pd(o[3]), out);
     const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
     _mm_storeu_ps(out->attr, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in->color), zero), one));
     _mm_storeu_ps(out->attr + 8, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in->back_color), zero), one));
@@ -137,7 +153,7 @@ void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_ve
 
     double tc[4] = {in->texcoord[0], in->texcoord[1], in->texcoord[2], in->texcoord[3]};
     bool eye_done = false, sphere_done = false;
-    double eye[4], sphere[2] = {0, 0};
+    double eye[4] = {0, 0, 0, 0}, sphere[2] = {0, 0}; /* (eye: set before use; 0 for the compiler) */
     for (int c = 0; c < 4 && vs->texgen; c++) {
         if (!vs->gen[c].enabled)
             continue;
@@ -173,4 +189,49 @@ void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_ve
     hgl_mat_transform(vs->texture_matrix, tc, t);
     for (int k = 0; k < 4; k++)
         out->attr[4 + k] = hgl_to_float(t[k]);
+}
+
+/* The same steps as hgl_transform_vertex's, in one loop: with SSE2 the
+ * inputs go straight into registers (a vector loaded from a copy just made
+ * in pieces would wait for the pieces' stores), and with w = 1 the matrix's
+ * last column's products are that column itself (m 1 = m exactly), which
+ * the compiler folds.  A vertex whose texture coordinates are not all
+ * finite (the identity matrix's product is not its coordinates there)
+ * takes hgl_transform_vertex whole. */
+void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void *const pos[],
+                         const void *const color[], bool color4, const void *const tex[],
+                         bool tex4, struct hgl_rvertex *out)
+{
+    for (size_t k = 0; k < n; k++) {
+        float p[3], c[4] = {0.0f, 0.0f, 0.0f, 1.0f}, t[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+#if defined(__SSE2__)
+        const float *pp = pos[k], *cp = color[k];
+        const __m128d xy = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(const void *)pp)));
+        const __m128d z = _mm_cvtps_pd(_mm_load_ss(pp + 2));
+        clip_sse2(vs->mvp, _mm_unpacklo_pd(xy, xy), _mm_unpackhi_pd(xy, xy), _mm_unpacklo_pd(z, z),
+                  _mm_set1_pd(1.0), &out[k]);
+        const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+        /* r, g, b and a, or r, g, b and 1 */
+        const __m128 rg = _mm_castpd_ps(_mm_load_sd((const double *)(const void *)cp));
+        const __m128 ba = _mm_unpacklo_ps(_mm_load_ss(cp + 2), color4 ? _mm_load_ss(cp + 3) : one);
+        const __m128 cl = _mm_min_ps(_mm_max_ps(_mm_movelh_ps(rg, ba), zero), one);
+        _mm_storeu_ps(out[k].attr, cl);
+        _mm_storeu_ps(out[k].attr + 8, cl);
+        if (!vs->texturing)
+            continue;
+        const float *tp = tex[k];
+        const __m128 st = _mm_castpd_ps(_mm_load_sd((const double *)(const void *)tp));
+        const __m128 rq = tex4 ? _mm_castpd_ps(_mm_load_sd((const double *)(const void *)(tp + 2)))
+                               : _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
+        if (identity_texcoords_sse2(_mm_movelh_ps(st, rq), out[k].attr + 4))
+            continue;
+#endif
+        memcpy(p, pos[k], sizeof p);
+        memcpy(c, color[k], (color4 ? 4 : 3) * sizeof c[0]);
+        if (vs->texturing)
+            memcpy(t, tex[k], (tex4 ? 4 : 2) * sizeof t[0]);
+        const double obj[4] = {p[0], p[1], p[2], 1.0};
+        const struct hgl_vertex_in in = {obj, c, t, NULL, c};
+        hgl_transform_vertex(vs, &in, &out[k]);
+    }
 }

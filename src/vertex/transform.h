@@ -43,4 +43,22 @@ struct hgl_vertex_in {
 void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_vertex_in *in,
                           struct hgl_rvertex *out);
 
+/* Can hgl_transform_plain stand in for hgl_transform_vertex under vs? Where
+ * no eye position is kept and texture coordinates are not generated, and
+ * the texture matrix is the identity when they are computed at all. */
+static inline bool hgl_transform_plain_ok(const struct hgl_vertex_state *vs)
+{
+    return !vs->eye_position && !vs->texgen && (!vs->texturing || vs->texture_identity);
+}
+
+/* hgl_transform_vertex of n vertices read straight from memory (any
+ * alignment), with the results of the vertices (x, y, z, 1), color and back
+ * color (r, g, b, a) and texture coordinates (s, t, r, q) that they stand
+ * for, bit for bit, where hgl_transform_plain_ok: pos[k] holds three floats
+ * x, y, z; color[k] r, g, b and, with color4, a (else a = 1); tex[k] s, t
+ * and, with tex4, r and q (else r = 0, q = 1). */
+void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void *const pos[],
+                         const void *const color[], bool color4, const void *const tex[],
+                         bool tex4, struct hgl_rvertex *out);
+
 #endif

@@ -794,6 +794,92 @@ static void test_transform_clip_colors(void **state)
     assert_int_equal(checked, 4 * 40000);
 }
 
+/* hgl_transform_plain must give, field for field and bit for bit, what
+ * hgl_transform_vertex gives for the vertex its inputs stand for: (x, y, z,
+ * 1); the color with alpha 1 unless four components are read, as back
+ * color too; the texture coordinates (s, t, 0, 1) unless four are read.
+ * Runs of up to 32 vertices at random byte offsets (no alignment), with
+ * texturing on and off (the texture fields are then left as they were),
+ * and the values of test_transform_clip_colors and
+ * test_texture_identity_shortcut: zeros of both signs, subnormals,
+ * products beyond the float range, infinities and NaN (a texture
+ * coordinate that is not finite takes the full product). */
+static void test_transform_plain(void **state)
+{
+    (void)state;
+    static const double mspecial[] = {0.0, -0.0, 1.0, -1.0, 3.0e38, -3.4028235e38, 1e-310,
+                                      1e300, INFINITY, NAN};
+    static const float fspecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.25f, 1.5f, 1e-40f, -1e-40f,
+                                     3.4e38f, 0.99999994f, INFINITY, -INFINITY, NAN};
+    const unsigned nm = (unsigned)(sizeof mspecial / sizeof mspecial[0]);
+    const unsigned nf = (unsigned)(sizeof fspecial / sizeof fspecial[0]);
+    unsigned seed = 0x9a1eu;
+#define NEXT() (seed = seed * 1664525u + 1013904223u, seed >> 8)
+    struct hgl_vertex_state vs;
+    memset(&vs, 0, sizeof vs);
+    hgl_mat_identity(vs.modelview);
+    hgl_mat_identity(vs.texture_matrix);
+    vs.texture_identity = true;
+    unsigned char mem[32 * 48 + 64];
+    int checked = 0, full_products = 0;
+    for (int it = 0; it < 4000; it++) {
+        for (int i = 0; i < 16; i++) {
+            const unsigned r = NEXT();
+            vs.mvp[i] = r % 5 ? ((double)(r % 2001) - 1000.0) / 9.0 : mspecial[(r >> 3) % nm];
+        }
+        vs.texturing = it % 3 != 0;
+        const bool color4 = it % 2, tex4 = it % 4 >= 2;
+        const size_t n = 1 + NEXT() % 32;
+        const void *pos[32], *col[32], *tex[32];
+        float fv[32][11];
+        for (size_t k = 0; k < n; k++) {
+            for (int c = 0; c < 11; c++) {
+                const unsigned r = NEXT();
+                fv[k][c] = r % 3 ? (float)((double)(r % 4001) / 1000.0 - 2.0) : fspecial[(r >> 2) % nf];
+            }
+            /* each vertex's 44 bytes at an odd place of its own */
+            unsigned char *at = mem + 48 * k + 1 + NEXT() % 3;
+            memcpy(at, fv[k], sizeof fv[k]);
+            pos[k] = at;
+            col[k] = at + 12;
+            tex[k] = at + 28;
+        }
+        struct hgl_rvertex got[32], want[32];
+        memset(got, 0x5a, sizeof got);
+        memset(want, 0x5a, sizeof want);
+        hgl_transform_plain(&vs, n, pos, col, color4, tex, tex4, got);
+        for (size_t k = 0; k < n; k++) {
+            const float *f = fv[k];
+            const double obj[4] = {f[0], f[1], f[2], 1.0};
+            const float color[4] = {f[3], f[4], f[5], color4 ? f[6] : 1.0f};
+            const float tc[4] = {f[7], f[8], tex4 ? f[9] : 0.0f, tex4 ? f[10] : 1.0f};
+            const float normal[3] = {0.0f, 0.0f, 1.0f};
+            const struct hgl_vertex_in in = {obj, color, tc, normal, color};
+            hgl_transform_vertex(&vs, &in, &want[k]);
+            if (vs.texturing && !(tc[0] - tc[0] == 0.0f && tc[1] - tc[1] == 0.0f &&
+                                  tc[2] - tc[2] == 0.0f && tc[3] - tc[3] == 0.0f))
+                full_products++;
+            for (int c = 0; c < 4 + HGL_MAX_VARYINGS; c++) {
+                const float a = c < 4 ? got[k].clip[c] : got[k].attr[c - 4];
+                const float b = c < 4 ? want[k].clip[c] : want[k].attr[c - 4];
+                uint32_t ab, bb;
+                memcpy(&ab, &a, 4);
+                memcpy(&bb, &b, 4);
+                if (a != a && b != b)
+                    continue; /* (a NaN's payload is not a value) */
+                if (ab != bb)
+                    fail_msg("iteration %d, vertex %zu (color4 %d, tex4 %d, texturing %d): "
+                             "field %d is %08x, hgl_transform_vertex gives %08x",
+                             it, k, color4, tex4, vs.texturing, c, ab, bb);
+                checked++;
+            }
+        }
+    }
+#undef NEXT
+    assert_true(checked > 4000 * 20);
+    assert_true(full_products > 100); /* (the fallback was reached) */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -808,6 +894,7 @@ int main(void)
         cmocka_unit_test(test_transform),
         cmocka_unit_test(test_texture_identity_shortcut),
         cmocka_unit_test(test_transform_clip_colors),
+        cmocka_unit_test(test_transform_plain),
         cmocka_unit_test(test_invert_known),
         cmocka_unit_test(test_invert_random),
         cmocka_unit_test(test_invert_singular),
