@@ -12,11 +12,23 @@
 #include "exact.h"
 #include "math/convert.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 void hgl_fold_vertex(const struct hgl_raster_state *st, const float clip[4], double out[3])
 {
     double w = clip[3];
+#if defined(__SSE2__)
+    /* X and Y in one store, the same operations: blinn_inside_box loads
+     * them as one vector, which a store of each would keep waiting */
+    const __m128d xy = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(const void *)clip)));
+    _mm_storeu_pd(out, _mm_add_pd(_mm_mul_pd(xy, _mm_setr_pd(st->sx, st->sy)),
+                                  _mm_mul_pd(_mm_set1_pd(w), _mm_setr_pd(st->ox, st->oy))));
+#else
     out[0] = (double)clip[0] * st->sx + w * st->ox;
     out[1] = (double)clip[1] * st->sy + w * st->oy;
+#endif
     out[2] = w;
 }
 
@@ -122,6 +134,49 @@ static bool blinn_start(const double v[3][3], struct hgl_rect clip, double iw[3]
     return true;
 }
 
+/* Blinn's box of a triangle in front of the eye well inside the clip
+ * rectangle, when it is one: every w > 0 and every vertex at least a pixel
+ * inside each boundary.  Then no vertex can push the box to a boundary nor
+ * be outside one (blinn_axis's margins are 1e-12 relative, far below a
+ * pixel), and blinn_axis would return the vertices' extent, found directly:
+ * false when the triangle is not such a one. */
+#if defined(__SSE2__)
+/* With SSE2 the extent's pixels too (pixel_span), X in the low lane and Y
+ * in the high one: minpd and maxpd make the plain build's min3 and max3
+ * comparisons.  An extent a pixel inside the clip rectangle leaves
+ * pixel_span's bounds unclamped (lo - 0.5 - tl is above cmin and below
+ * cmax, tl being far below half a pixel there, and so is hi - 0.5 + th),
+ * so each is the truncation moved by one where it went the wrong way. */
+static bool blinn_inside_box(const double v[3][3], const double iw[3], struct hgl_rect clip,
+                             struct hgl_rect *box)
+{
+    if (!(v[0][2] > 0.0 && v[1][2] > 0.0 && v[2][2] > 0.0))
+        return false;
+    const __m128d p0 = _mm_mul_pd(_mm_loadu_pd(v[0]), _mm_set1_pd(iw[0]));
+    const __m128d p1 = _mm_mul_pd(_mm_loadu_pd(v[1]), _mm_set1_pd(iw[1]));
+    const __m128d p2 = _mm_mul_pd(_mm_loadu_pd(v[2]), _mm_set1_pd(iw[2]));
+    const __m128d mn = _mm_min_pd(_mm_min_pd(p0, p1), p2), mx = _mm_max_pd(_mm_max_pd(p0, p1), p2);
+    const __m128d in = _mm_and_pd(_mm_cmpge_pd(mn, _mm_setr_pd(clip.x0 + 1.0, clip.y0 + 1.0)),
+                                  _mm_cmple_pd(mx, _mm_setr_pd(clip.x1 - 1.0, clip.y1 - 1.0)));
+    if (_mm_movemask_pd(in) != 3)
+        return false; /* (NaN too) */
+    const __m128d sign = _mm_set1_pd(-0.0), rel = _mm_set1_pd(1e-12), abs_ = _mm_set1_pd(1e-9);
+    const __m128d half = _mm_set1_pd(0.5);
+    const __m128d tl = _mm_add_pd(_mm_mul_pd(rel, _mm_andnot_pd(sign, mn)), abs_);
+    const __m128d th = _mm_add_pd(_mm_mul_pd(rel, _mm_andnot_pd(sign, mx)), abs_);
+    const __m128d a = _mm_sub_pd(_mm_sub_pd(mn, half), tl), b = _mm_add_pd(_mm_sub_pd(mx, half), th);
+    const __m128i ia = _mm_cvttpd_epi32(a), ib = _mm_cvttpd_epi32(b);
+    /* (the comparisons' 64-bit masks, their low halves in lanes 0 and 1) */
+    const __m128i up = _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmplt_pd(_mm_cvtepi32_pd(ia), a)), 0x08);
+    const __m128i down = _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmpgt_pd(_mm_cvtepi32_pd(ib), b)), 0x08);
+    int lo[4], hi[4];
+    _mm_storeu_si128((__m128i *)(void *)lo, _mm_sub_epi32(ia, up));
+    _mm_storeu_si128((__m128i *)(void *)hi, _mm_add_epi32(ib, down));
+    *box = (struct hgl_rect){lo[0], lo[1], hi[0] + 1, hi[1] + 1};
+    return true;
+}
+#else
+/* [*xlo, *xhi] x [*ylo, *yhi] */
 static inline double min3(double a, double b, double c)
 {
     const double m = a < b ? a : b;
@@ -134,12 +189,6 @@ static inline double max3(double a, double b, double c)
     return m > c ? m : c;
 }
 
-/* Blinn's box of a triangle in front of the eye well inside the clip
- * rectangle, when it is one: every w > 0 and every vertex at least a pixel
- * inside each boundary.  Then no vertex can push the box to a boundary nor
- * be outside one (blinn_axis's margins are 1e-12 relative, far below a
- * pixel), and blinn_axis would return the vertices' extent, found here
- * directly: [*xlo, *xhi] x [*ylo, *yhi]. */
 static bool blinn_inside(const double v[3][3], const double iw[3], struct hgl_rect clip,
                          double *xlo, double *xhi, double *ylo, double *yhi)
 {
@@ -159,16 +208,25 @@ static bool blinn_inside(const double v[3][3], const double iw[3], struct hgl_re
     *yhi = mxy;
     return true;
 }
+#endif
 
 bool hgl_blinn_box(const double v[3][3], struct hgl_rect clip, struct hgl_rect *box)
 {
     double xlo, xhi, ylo, yhi, iw[3];
     if (!blinn_start(v, clip, iw))
         return false;
+#if defined(__SSE2__)
+    if (blinn_inside_box(v, iw, clip, box))
+        return box->x0 < box->x1 && box->y0 < box->y1;
+    if (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
+        !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi))
+        return false;
+#else
     if (!blinn_inside(v, iw, clip, &xlo, &xhi, &ylo, &yhi) &&
         (!blinn_axis(v, iw, 0, clip.x0, clip.x1, &xlo, &xhi) ||
          !blinn_axis(v, iw, 1, clip.y0, clip.y1, &ylo, &yhi)))
         return false;
+#endif
     pixel_span(xlo, xhi, clip.x0, clip.x1, &box->x0, &box->x1);
     pixel_span(ylo, yhi, clip.y0, clip.y1, &box->y0, &box->y1);
     return box->x0 < box->x1 && box->y0 < box->y1;

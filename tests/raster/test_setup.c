@@ -595,7 +595,13 @@ static void test_blinn_box_tight(void **state)
     struct rt_rng rng = {0x5e70007};
     struct hgl_raster_state st = make_state(0, 0, FW, FH);
     int bad = 0, empty = 0;
-    for (int iter = 0; iter < 5000; iter++) {
+    for (int iter = 0; iter < 10000; iter++) {
+        /* the second half in a clip rectangle of negative coordinates (as
+         * the setup of a polygon's depth offset has), the same shapes moved
+         * into it */
+        const double off = iter < 5000 ? 0.0 : -(double)FW;
+        st.clip = iter < 5000 ? (struct hgl_rect){0, 0, FW, FH}
+                              : (struct hgl_rect){-FW, -FW, FW - FW, FH - FW};
         double V[3][3], lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
         /* every other triangle within 1.5 pixels, sometimes on centres */
         const double cx = rt_range(&rng, 2, FW - 2), cy = rt_range(&rng, 2, FH - 2);
@@ -609,8 +615,8 @@ static void test_blinn_box_tight(void **state)
                 if (iter % 8 == 0)
                     p[0] = floor(p[0]) + 0.5; /* a vertex on a column of centres */
             }
-            V[i][0] = p[0] * w;
-            V[i][1] = p[1] * w;
+            V[i][0] = (p[0] + off) * w;
+            V[i][1] = (p[1] + off) * w;
             V[i][2] = w;
             for (int k = 0; k < 2; k++) {
                 double q = V[i][k] / w;
@@ -661,8 +667,8 @@ static void test_blinn_box_tight(void **state)
     }
     if (bad)
         fail_msg("%d boxes wrongly rejected, short or larger than the triangle", bad);
-    print_message("blinn: %d of 5000 triangles hold no pixel centre and were rejected\n", empty);
-    assert_true(empty > 500);
+    print_message("blinn: %d of 10000 triangles hold no pixel centre and were rejected\n", empty);
+    assert_true(empty > 1000);
 }
 
 static void test_blinn_trivial_reject(void **state)
