@@ -8,6 +8,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "exact.h"
 #include "math/convert.h"
@@ -22,7 +23,9 @@ void hgl_fold_vertex(const struct hgl_raster_state *st, const float clip[4], dou
 #if defined(__SSE2__)
     /* X and Y in one store, the same operations: blinn_inside_box loads
      * them as one vector, which a store of each would keep waiting */
-    const __m128d xy = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(const void *)clip)));
+    double x_y; /* (the two floats, copied: clip may not be aligned for a double) */
+    memcpy(&x_y, clip, sizeof x_y);
+    const __m128d xy = _mm_cvtps_pd(_mm_castpd_ps(_mm_set_sd(x_y)));
     _mm_storeu_pd(out, _mm_add_pd(_mm_mul_pd(xy, _mm_setr_pd(st->sx, st->sy)),
                                   _mm_mul_pd(_mm_set1_pd(w), _mm_setr_pd(st->ox, st->oy))));
 #else

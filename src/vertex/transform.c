@@ -47,6 +47,23 @@ static void sphere_map(const double eye[4], const double n[3], double *s, double
  * False for a coordinate that is not finite (0 inf is NaN: the full
  * product then). */
 #if defined(__SSE2__)
+/* Two floats at p (any alignment) in the low lanes, zeros above; one float
+ * in the lowest lane.  (A copy: a dereference of a misaligned pointer is
+ * undefined, and the compiler makes each one load all the same.) */
+static inline __m128 load2f(const void *p)
+{
+    double d;
+    memcpy(&d, p, sizeof d);
+    return _mm_castpd_ps(_mm_set_sd(d));
+}
+
+static inline __m128 load1f(const void *p)
+{
+    float f;
+    memcpy(&f, p, sizeof f);
+    return _mm_set_ss(f);
+}
+
 /* identity_texcoords of the four lanes of t */
 static inline bool identity_texcoords_sse2(__m128 t, float out[4])
 {
@@ -205,24 +222,23 @@ void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void
     for (size_t k = 0; k < n; k++) {
         float p[3], c[4] = {0.0f, 0.0f, 0.0f, 1.0f}, t[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 #if defined(__SSE2__)
-        const float *pp = pos[k], *cp = color[k];
-        const __m128d xy = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd((const double *)(const void *)pp)));
-        const __m128d z = _mm_cvtps_pd(_mm_load_ss(pp + 2));
+        const char *pp = pos[k], *cp = color[k];
+        const __m128d xy = _mm_cvtps_pd(load2f(pp));
+        const __m128d z = _mm_cvtps_pd(load1f(pp + 8));
         clip_sse2(vs->mvp, _mm_unpacklo_pd(xy, xy), _mm_unpackhi_pd(xy, xy), _mm_unpacklo_pd(z, z),
                   _mm_set1_pd(1.0), &out[k]);
         const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
         /* r, g, b and a, or r, g, b and 1 */
-        const __m128 rg = _mm_castpd_ps(_mm_load_sd((const double *)(const void *)cp));
-        const __m128 ba = _mm_unpacklo_ps(_mm_load_ss(cp + 2), color4 ? _mm_load_ss(cp + 3) : one);
+        const __m128 rg = load2f(cp);
+        const __m128 ba = _mm_unpacklo_ps(load1f(cp + 8), color4 ? load1f(cp + 12) : one);
         const __m128 cl = _mm_min_ps(_mm_max_ps(_mm_movelh_ps(rg, ba), zero), one);
         _mm_storeu_ps(out[k].attr, cl);
         _mm_storeu_ps(out[k].attr + 8, cl);
         if (!vs->texturing)
             continue;
-        const float *tp = tex[k];
-        const __m128 st = _mm_castpd_ps(_mm_load_sd((const double *)(const void *)tp));
-        const __m128 rq = tex4 ? _mm_castpd_ps(_mm_load_sd((const double *)(const void *)(tp + 2)))
-                               : _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
+        const char *tp = tex[k];
+        const __m128 st = load2f(tp);
+        const __m128 rq = tex4 ? load2f(tp + 8) : _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
         if (identity_texcoords_sse2(_mm_movelh_ps(st, rq), out[k].attr + 4))
             continue;
 #endif
