@@ -725,6 +725,20 @@ static uint32_t float_bits(float f)
     return f != f ? 0x7fc00000u : b;
 }
 
+/* The values of the vertex stage's tests: matrix entries and positions
+ * (zeros of either sign, subnormals, products beyond the float range, some
+ * just past FLT_MAX, which a plain conversion would round back to FLT_MAX,
+ * infinities and NaN), and the same for colors and texture coordinates
+ * (and values just either side of 1). */
+static const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 3.0e38, -3.0e38,
+                                 3.4028235e38, -3.4028235e38,
+                                 1e-310, 1e300, INFINITY, -INFINITY, NAN};
+static const float cspecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.25f, 1.5f, 1e-40f, -1e-40f, 3.4e38f,
+                                 1.0000001f, 0.99999994f, INFINITY, -INFINITY, NAN};
+static const unsigned nspecial = sizeof special / sizeof special[0];
+static const unsigned ncspecial = sizeof cspecial / sizeof cspecial[0];
+#define NEXT() (seed = seed * 1664525u + 1013904223u, seed >> 8)
+
 /* hgl_transform_vertex's clip coordinates and clamped colors, bit for bit
  * what the scalar definition gives: each row ((m0 x + m1 y) + m2 z) + m3 w
  * in double, rounded to float with everything beyond the float range
@@ -736,30 +750,22 @@ static uint32_t float_bits(float f)
 static void test_transform_clip_colors(void **state)
 {
     (void)state;
-    static const double special[] = {0.0, -0.0, 1.0, -1.0, 0.5, 3.0e38, -3.0e38,
-                                     3.4028235e38, -3.4028235e38,
-                                     1e-310, 1e300, INFINITY, -INFINITY, NAN};
-    static const float cspecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.25f, 1.5f, 1e-40f,
-                                     1.0000001f, 0.99999994f, INFINITY, -INFINITY, NAN};
-    const int ns = (int)(sizeof special / sizeof special[0]);
-    const int nc = (int)(sizeof cspecial / sizeof cspecial[0]);
     unsigned seed = 0xc11bu;
-#define NEXT() (seed = seed * 1664525u + 1013904223u, seed >> 8)
     struct hgl_vertex_state vs;
     memset(&vs, 0, sizeof vs);
     int checked = 0;
     for (int it = 0; it < 40000; it++) {
         for (int i = 0; i < 16; i++) {
             const unsigned r = NEXT();
-            vs.mvp[i] = r % 4 ? ((double)(r % 2001) - 1000.0) / 7.0 : special[(r >> 2) % (unsigned)ns];
+            vs.mvp[i] = r % 4 ? ((double)(r % 2001) - 1000.0) / 7.0 : special[(r >> 2) % nspecial];
         }
         double obj[4];
         float color[4], back[4];
         for (int k = 0; k < 4; k++) {
             const unsigned r = NEXT(), q = NEXT();
-            obj[k] = r % 3 ? ((double)(r % 100001) - 50000.0) / 3.0 : special[(r >> 2) % (unsigned)ns];
-            color[k] = q % 2 ? (float)(q % 1000) / 500.0f - 0.5f : cspecial[(q >> 1) % (unsigned)nc];
-            back[k] = cspecial[(q >> 5) % (unsigned)nc];
+            obj[k] = r % 3 ? ((double)(r % 100001) - 50000.0) / 3.0 : special[(r >> 2) % nspecial];
+            color[k] = q % 2 ? (float)(q % 1000) / 500.0f - 0.5f : cspecial[(q >> 1) % ncspecial];
+            back[k] = cspecial[(q >> 5) % ncspecial];
         }
         if (it % 5 == 0)
             obj[3] = 1.0;
@@ -790,7 +796,6 @@ static void test_transform_clip_colors(void **state)
             checked++;
         }
     }
-#undef NEXT
     assert_int_equal(checked, 4 * 40000);
 }
 
@@ -807,14 +812,7 @@ static void test_transform_clip_colors(void **state)
 static void test_transform_plain(void **state)
 {
     (void)state;
-    static const double mspecial[] = {0.0, -0.0, 1.0, -1.0, 3.0e38, -3.4028235e38, 1e-310,
-                                      1e300, INFINITY, NAN};
-    static const float fspecial[] = {0.0f, -0.0f, 1.0f, -1.0f, 0.25f, 1.5f, 1e-40f, -1e-40f,
-                                     3.4e38f, 0.99999994f, INFINITY, -INFINITY, NAN};
-    const unsigned nm = (unsigned)(sizeof mspecial / sizeof mspecial[0]);
-    const unsigned nf = (unsigned)(sizeof fspecial / sizeof fspecial[0]);
     unsigned seed = 0x9a1eu;
-#define NEXT() (seed = seed * 1664525u + 1013904223u, seed >> 8)
     struct hgl_vertex_state vs;
     memset(&vs, 0, sizeof vs);
     hgl_mat_identity(vs.modelview);
@@ -825,7 +823,7 @@ static void test_transform_plain(void **state)
     for (int it = 0; it < 4000; it++) {
         for (int i = 0; i < 16; i++) {
             const unsigned r = NEXT();
-            vs.mvp[i] = r % 5 ? ((double)(r % 2001) - 1000.0) / 9.0 : mspecial[(r >> 3) % nm];
+            vs.mvp[i] = r % 5 ? ((double)(r % 2001) - 1000.0) / 9.0 : special[(r >> 3) % nspecial];
         }
         vs.texturing = it % 3 != 0;
         const bool color4 = it % 2, tex4 = it % 4 >= 2;
@@ -835,7 +833,7 @@ static void test_transform_plain(void **state)
         for (size_t k = 0; k < n; k++) {
             for (int c = 0; c < 11; c++) {
                 const unsigned r = NEXT();
-                fv[k][c] = r % 3 ? (float)((double)(r % 4001) / 1000.0 - 2.0) : fspecial[(r >> 2) % nf];
+                fv[k][c] = r % 3 ? (float)((double)(r % 4001) / 1000.0 - 2.0) : cspecial[(r >> 2) % ncspecial];
             }
             /* each vertex's 44 bytes at an odd place of its own */
             unsigned char *at = mem + 48 * k + 1 + NEXT() % 3;
@@ -875,10 +873,10 @@ static void test_transform_plain(void **state)
             }
         }
     }
-#undef NEXT
     assert_true(checked > 4000 * 20);
     assert_true(full_products > 100); /* (the fallback was reached) */
 }
+#undef NEXT
 
 int main(void)
 {
