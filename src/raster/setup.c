@@ -42,6 +42,22 @@ void hgl_cross3(const double a[3], const double b[3], double out[3])
     out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* hgl_cross3, and the sums of the magnitudes of each component's two
+ * products (|a1 b2| + |a2 b1|, ...), which bound its rounding: from the same
+ * products. */
+static inline void cross3_mag(const double a[3], const double b[3], double out[3], double mag[3])
+{
+    const double p0 = a[1] * b[2], q0 = a[2] * b[1];
+    const double p1 = a[2] * b[0], q1 = a[0] * b[2];
+    const double p2 = a[0] * b[1], q2 = a[1] * b[0];
+    out[0] = p0 - q0;
+    out[1] = p1 - q1;
+    out[2] = p2 - q2;
+    mag[0] = fabs(p0) + fabs(q0);
+    mag[1] = fabs(p1) + fabs(q1);
+    mag[2] = fabs(p2) + fabs(q2);
+}
+
 /* One axis of Blinn's box: the window range [lo, hi] of the visible part of
  * the triangle along coordinate k (0: X, 1: Y), within [bmin, bmax].
  * f = P - bound*w is the signed plane function of a boundary: P/w < bound
@@ -268,19 +284,19 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
     if (!hgl_blinn_box(V, st->clip, &tri->box))
         return false;
 
-    hgl_cross3(V[1], V[2], tri->e[0]);
-    hgl_cross3(V[2], V[0], tri->e[1]);
-    hgl_cross3(V[0], V[1], tri->e[2]);
+    double (*mag)[3] = tri->mag;
+    cross3_mag(V[1], V[2], tri->e[0], mag[0]);
+    cross3_mag(V[2], V[0], tri->e[1], mag[1]);
+    cross3_mag(V[0], V[1], tri->e[2], mag[2]);
     double det = V[0][0] * tri->e[0][0] + V[0][1] * tri->e[0][1] + V[0][2] * tri->e[0][2];
     if (!isfinite(det))
         return false;
     /* The determinant's sign exactly where rounding could get it wrong: it
-     * is the facing, and 0 means nothing to draw. */
+     * is the facing, and 0 means nothing to draw.  (mag[0]: the magnitudes
+     * of e_0's products, |V11 V22| + |V12 V21| and so on.) */
     double dbound = 1e-15 * (fabs(V[0][0] * tri->e[0][0]) + fabs(V[0][1] * tri->e[0][1]) +
-                             fabs(V[0][2] * tri->e[0][2]) +
-                             fabs(V[0][0]) * (fabs(V[1][1] * V[2][2]) + fabs(V[1][2] * V[2][1])) +
-                             fabs(V[0][1]) * (fabs(V[1][2] * V[2][0]) + fabs(V[1][0] * V[2][2])) +
-                             fabs(V[0][2]) * (fabs(V[1][0] * V[2][1]) + fabs(V[1][1] * V[2][0])));
+                             fabs(V[0][2] * tri->e[0][2]) + fabs(V[0][0]) * mag[0][0] +
+                             fabs(V[0][1]) * mag[0][1] + fabs(V[0][2]) * mag[0][2]);
     if (!(fabs(det) > dbound)) {
         int sign = hgl_exact_plane_sign(V[1], V[2], V[0][0], V[0][1], V[0][2]);
         if (sign == 0)
@@ -299,7 +315,6 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
                       struct hgl_tri_setup *tri)
 {
     const struct hgl_rvertex *vs[3] = {v0, v1, v2};
-    double(*V)[3] = tri->v;
     const double det = tri->det;
     /* (det is not 0: setup_box refused that; and the facing of a small
      * triangle is as good as random to a branch predictor) */
@@ -312,23 +327,23 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
      * the magnitudes of its products; 1e-15 M (8 ulps) at the box's far
      * corner bounds that.  Inside the band the pixel loop decides exactly. */
     tri->sign = s;
+    const double bx = tri->box.x1 + 0.5, by = tri->box.y1 + 0.5;
     for (int i = 0; i < 3; i++) {
-        const double *a = V[(i + 1) % 3], *b = V[(i + 2) % 3];
-        double ax = fabs(a[1] * b[2]) + fabs(a[2] * b[1]);
-        double ay = fabs(a[2] * b[0]) + fabs(a[0] * b[2]);
-        double az = fabs(a[0] * b[1]) + fabs(a[1] * b[0]);
-        tri->band[i] = 1e-15 * (ax * (tri->box.x1 + 0.5) + ay * (tri->box.y1 + 0.5) + az) + 1e-300;
+        const double *m = tri->mag[i]; /* (setup_box's) */
+        tri->band[i] = 1e-15 * (m[0] * bx + m[1] * by + m[2]) + 1e-300;
     }
 
     /* The planes z = -w and z = w, and z itself, as combinations of the
      * edge functions: sum_i u_i E_i / |det| interpolates u linearly in clip
-     * space.  All vertices strictly inside means the whole triangle is. */
-    tri->test_depth_planes = false;
+     * space.  All vertices strictly inside means the whole triangle is:
+     * w > 0 and |z| <= w (in float, as the coordinates are; false for
+     * NaN), found without a branch for each. */
+    bool between = true;
     for (int i = 0; i < 3; i++) {
-        const double z = vs[i]->clip[2], w = vs[i]->clip[3];
-        if (!(w > 0.0 && z >= -w && z <= w))
-            tri->test_depth_planes = true;
+        const float z = vs[i]->clip[2], w = vs[i]->clip[3];
+        between &= (w > 0.0f) & (fabsf(z) <= w);
     }
+    tri->test_depth_planes = !between;
     for (int k = 0; k < 3; k++)
         tri->near[k] = tri->far[k] = tri->zplane[k] = 0.0;
     for (int i = 0; i < 3; i++) {
