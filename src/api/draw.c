@@ -376,9 +376,9 @@ static struct tile_span box_tiles(const struct hgl_prepared *p, int tw)
                               (int)((unsigned)(b->y1 - 1) / HGL_TILE_H - ty0 + 1)};
 }
 
-/* Every tile b of the n spans, in the spans' order (triangle t0 + k for
- * span k): counted in pos[b] (list NULL), or triangle t0 + k written to
- * list[pos[b]++]. */
+/* Every tile b of the n spans, in the spans' order (span k the prepared
+ * triangle in slot t0 + k): counted in pos[b] (list NULL), or slot t0 + k
+ * written to list[pos[b]++]. */
 static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *pos,
                      uint32_t *list, size_t t0)
 {
@@ -393,9 +393,9 @@ static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *p
 }
 
 /* Set up chunk c of the batch and make its lists: for each tile b with
- * bit c set in mask[b] (the row of the thread doing this), the triangles
- * bin_list[c * SETUP_CHUNK * nt + k] for k from bin_start[c * (nt + 1) +
- * b] up to the next tile's start. */
+ * bit c set in mask[b] (the row of the thread doing this), the prepared
+ * triangles in the slots bin_list[c * SETUP_CHUNK * nt + k] of batch_prep
+ * for k from bin_start[c * (nt + 1) + b] up to the next tile's start. */
 static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
 {
     struct hgl_context *ctx = j->ctx;
@@ -405,12 +405,17 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     int lo = nt, hi = -1;
     if (j->fused)
         transform_tris(j, t0, t1);
+    /* The triangles that draw something, packed in order from the chunk's
+     * first slot: one that draws nothing leaves its slot to the next, so
+     * that a field of triangles mostly refused (sub-pixel ones) writes a
+     * few slots over and over, in the cache, rather than a slot each. */
+    size_t kept = 0;
     for (size_t t = t0; t < t1; t++) {
-        struct tile_span *s = &span[t - t0];
-        *s = (struct tile_span){0, 0, 0};
-        if (!prepare(j, t, &ctx->batch_prep[t]))
+        struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
+        if (!prepare(j, t, p))
             continue;
-        *s = box_tiles(&ctx->batch_prep[t], tw);
+        struct tile_span *s = &span[kept++];
+        *s = box_tiles(p, tw);
         const int last = s->first + (s->ny - 1) * tw + s->nx - 1;
         lo = s->first < lo ? s->first : lo;
         hi = last > hi ? last : hi;
@@ -422,7 +427,7 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
     uint32_t *pos = ctx->bin_pos + c * (size_t)nt;
     memset(pos + lo, 0, (size_t)(hi - lo + 1) * sizeof *pos);
-    bin_pass(span, t1 - t0, tw, pos, NULL, t0);
+    bin_pass(span, kept, tw, pos, NULL, t0);
     uint32_t total = 0;
     for (int b = lo; b <= hi; b++) {
         if (pos[b])
@@ -432,7 +437,7 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
         pos[b] = start[b];
     }
     start[hi + 1] = total;
-    bin_pass(span, t1 - t0, tw, pos, ctx->bin_list + c * SETUP_CHUNK * (size_t)nt, t0);
+    bin_pass(span, kept, tw, pos, ctx->bin_list + c * SETUP_CHUNK * (size_t)nt, t0);
 }
 
 static void raster_job(void *arg, int index, int count)
