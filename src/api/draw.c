@@ -288,14 +288,15 @@ static struct hgl_pool *pool(struct hgl_context *ctx)
     return hgl_pool_get(&ctx->pool, &ctx->pool_threads);
 }
 
-/* Transform vertices lo .. hi - 1 of the job into rverts. */
-static void transform_range(const struct draw_job *j, size_t lo, size_t hi)
+/* Transform vertices lo .. hi - 1 of the job into out[0 .. hi - lo - 1]. */
+static void transform_range(const struct draw_job *j, size_t lo, size_t hi,
+                            struct hgl_rvertex *out)
 {
     struct hgl_vertex made[HGL_SOURCE_RUN];
     if (j->plain) {
         for (size_t i = lo; i < hi; i += HGL_SOURCE_RUN)
             j->plain(j->src_arg, j->vs, i, hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN,
-                     &j->ctx->rverts[i]);
+                     out + (i - lo));
         return;
     }
     for (size_t i = lo; i < hi;) {
@@ -307,7 +308,7 @@ static void transform_range(const struct draw_job *j, size_t lo, size_t hi)
             v = j->v + i; /* (no v with a source: no offset from NULL) */
         for (; i < end; i++, v++) {
             struct hgl_vertex_in in = {v->obj, v->color, v->texcoord, v->normal, v->back_color};
-            hgl_transform_vertex(j->vs, &in, &j->ctx->rverts[i]);
+            hgl_transform_vertex(j->vs, &in, &out[i - lo]);
         }
     }
 }
@@ -317,15 +318,19 @@ static void transform_job(void *arg, int index, int count)
     const struct draw_job *j = arg;
     size_t lo, hi;
     hgl_pool_range(j->n, index, count, &lo, &hi);
-    transform_range(j, lo, hi);
+    transform_range(j, lo, hi, j->ctx->rverts + lo);
 }
 
-/* fused: the vertices of triangles t0 .. t1 - 1, which no other triangle
- * shares, transformed by the thread that sets them up, just before */
-static void transform_tris(const struct draw_job *j, size_t t0, size_t t1)
+/* fused: the vertices of triangles t0 .. t1 - 1 (at most SETUP_CHUNK),
+ * which no other triangle shares, transformed by the thread that sets them
+ * up, just before, into out: triangle t's are out[3 (t - t0) ..], the
+ * provoking one last.  (Nothing reads them after the setup: a chunk's
+ * vertices stay in the thread's cache, and rverts is not written.) */
+static void transform_tris(const struct draw_job *j, size_t t0, size_t t1,
+                           struct hgl_rvertex *out)
 {
-    const size_t lo = j->seq_first + 3 * t0, hi = j->seq_first + 3 * t1;
-    transform_range(j, lo, hi < j->n ? hi : j->n);
+    const size_t lo = j->seq_first + 3 * t0; /* (the batch's triangles are all within n) */
+    transform_range(j, lo, j->seq_first + 3 * t1, out);
 }
 
 /* The vertices of triangle t of the batch, the provoking one last (seq:
@@ -341,9 +346,17 @@ static inline const size_t *tri_vertices(const struct draw_job *j, size_t t, siz
     return seq;
 }
 
-/* Set up triangle t of the batch into p; false when it draws nothing. */
-static bool prepare(const struct draw_job *j, size_t t, struct hgl_prepared *p)
+/* Set up triangle t of the batch into p; false when it draws nothing.
+ * fused: v holds the vertices of the chunk of t, from triangle t0 on
+ * (transform_tris). */
+static bool prepare(const struct draw_job *j, size_t t, size_t t0, const struct hgl_rvertex *v,
+                    struct hgl_prepared *p)
 {
+    if (j->fused) {
+        const struct hgl_rvertex *tv = v + 3 * (t - t0);
+        return hgl_prepare_box(j->st, &tv[0], &tv[1], &tv[2], p) &&
+               hgl_prepare_finish(j->st, &tv[0], &tv[1], &tv[2], &tv[2], p);
+    }
     const struct hgl_rvertex *rv = j->ctx->rverts;
     size_t seq[4];
     const size_t *i = tri_vertices(j, t, seq);
@@ -402,9 +415,10 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t t0 = c * SETUP_CHUNK, t1 = chunk_end(j, c);
     struct tile_span span[SETUP_CHUNK];
+    struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
     int lo = nt, hi = -1;
     if (j->fused)
-        transform_tris(j, t0, t1);
+        transform_tris(j, t0, t1, made);
     /* The triangles that draw something, packed in order from the chunk's
      * first slot: one that draws nothing leaves its slot to the next, so
      * that a field of triangles mostly refused (sub-pixel ones) writes a
@@ -412,7 +426,7 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     size_t kept = 0;
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
-        if (!prepare(j, t, p))
+        if (!prepare(j, t, t0, made, p))
             continue;
         struct tile_span *s = &span[kept++];
         *s = box_tiles(p, tw);
@@ -447,12 +461,13 @@ static void raster_job(void *arg, int index, int count)
     (void)index;
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
+        struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
         for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
             const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
             if (j->fused)
-                transform_tris(j, t0, t1);
+                transform_tris(j, t0, t1, made);
             for (size_t t = t0; t < t1; t++)
-                if (prepare(j, t, &p))
+                if (prepare(j, t, t0, made, &p))
                     hgl_raster_prepared(j->st, &ctx->fb, &p,
                                         (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         }
