@@ -8,9 +8,13 @@
 
 #include "math/convert.h"
 #include "math/matrix.h"
+#include "raster/kernels.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
 #endif
 
 #if !defined(__SSE2__)
@@ -208,6 +212,80 @@ void hgl_transform_vertex(const struct hgl_vertex_state *vs, const struct hgl_ve
         out->attr[4 + k] = hgl_to_float(t[k]);
 }
 
+/* hgl_transform_vertex of a plain vertex, from copies of its inputs (the
+ * plain C build's way, and the SIMD builds' for texture coordinates that
+ * are not all finite). */
+static void plain_general(const struct hgl_vertex_state *vs, const void *pos, const void *color,
+                          bool color4, const void *tex, bool tex4, struct hgl_rvertex *out)
+{
+    float p[3], c[4] = {0.0f, 0.0f, 0.0f, 1.0f}, t[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    memcpy(p, pos, sizeof p);
+    memcpy(c, color, (color4 ? 4 : 3) * sizeof c[0]);
+    if (vs->texturing)
+        memcpy(t, tex, (tex4 ? 4 : 2) * sizeof t[0]);
+    const double obj[4] = {p[0], p[1], p[2], 1.0};
+    const struct hgl_vertex_in in = {obj, c, t, NULL, c};
+    hgl_transform_vertex(vs, &in, out);
+}
+
+#if defined(__SSE2__)
+/* The colors, back colors and texture coordinates of a plain vertex whose
+ * clip coordinates are done; false where the vertex must take
+ * hgl_transform_vertex (texture coordinates not all finite). */
+static inline bool plain_attrs(const struct hgl_vertex_state *vs, const char *cp, bool color4,
+                               const char *tp, bool tex4, struct hgl_rvertex *out)
+{
+    const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
+    /* r, g, b and a, or r, g, b and 1 */
+    const __m128 rg = load2f(cp);
+    const __m128 ba = _mm_unpacklo_ps(load1f(cp + 8), color4 ? load1f(cp + 12) : one);
+    const __m128 cl = _mm_min_ps(_mm_max_ps(_mm_movelh_ps(rg, ba), zero), one);
+    _mm_storeu_ps(out->attr, cl);
+    _mm_storeu_ps(out->attr + 8, cl);
+    if (!vs->texturing)
+        return true;
+    const __m128 st = load2f(tp);
+    const __m128 rq = tex4 ? load2f(tp + 8) : _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
+    return identity_texcoords_sse2(_mm_movelh_ps(st, rq), out->attr + 4);
+}
+#endif
+
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#define HGL_TRANSFORM_AVX2 1
+/* With AVX2 (chosen as the pixel loop's stages are, raster/simd.c), the
+ * four rows of the clip coordinates in one vector: each lane the same
+ * ((m0 x + m1 y) + m2 z) + m3 of the two-lane code, so the same bits. */
+__attribute__((target("avx2"))) static void
+transform_plain_avx2(const struct hgl_vertex_state *vs, size_t n, const void *const pos[],
+                     const void *const color[], bool color4, const void *const tex[], bool tex4,
+                     struct hgl_rvertex *out)
+{
+    const double *m = vs->mvp;
+    const __m256d c0 = _mm256_loadu_pd(m), c1 = _mm256_loadu_pd(m + 4);
+    const __m256d c2 = _mm256_loadu_pd(m + 8), c3 = _mm256_loadu_pd(m + 12);
+    const __m256d fmax = _mm256_set1_pd(FLT_MAX), sign = _mm256_set1_pd(-0.0);
+    for (size_t k = 0; k < n; k++) {
+        const char *pp = pos[k];
+        const __m128d xy = _mm_cvtps_pd(load2f(pp)), z = _mm_cvtps_pd(load1f(pp + 8));
+        const __m256d r = _mm256_add_pd(
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(c0, _mm256_broadcastsd_pd(xy)),
+                                        _mm256_mul_pd(c1, _mm256_broadcastsd_pd(_mm_unpackhi_pd(xy, xy)))),
+                          _mm256_mul_pd(c2, _mm256_broadcastsd_pd(z))),
+            c3);
+        if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, r), fmax, _CMP_GT_OQ))) {
+            double d[4];
+            _mm256_storeu_pd(d, r);
+            for (int i = 0; i < 4; i++)
+                out[k].clip[i] = hgl_to_float(d[i]);
+        } else {
+            _mm_storeu_ps(out[k].clip, _mm256_cvtpd_ps(r));
+        }
+        if (!plain_attrs(vs, color[k], color4, tex[k], tex4, &out[k]))
+            plain_general(vs, pos[k], color[k], color4, tex[k], tex4, &out[k]);
+    }
+}
+#endif
+
 /* The same steps as hgl_transform_vertex's, in one loop: with SSE2 the
  * inputs go straight into registers (a vector loaded from a copy just made
  * in pieces would wait for the pieces' stores), and with w = 1 the matrix's
@@ -219,35 +297,22 @@ void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void
                          const void *const color[], bool color4, const void *const tex[],
                          bool tex4, struct hgl_rvertex *out)
 {
+#if defined(HGL_TRANSFORM_AVX2)
+    if (hgl_kernels() == &hgl_kernels_avx2) {
+        transform_plain_avx2(vs, n, pos, color, color4, tex, tex4, out);
+        return;
+    }
+#endif
     for (size_t k = 0; k < n; k++) {
-        float p[3], c[4] = {0.0f, 0.0f, 0.0f, 1.0f}, t[4] = {0.0f, 0.0f, 0.0f, 1.0f};
 #if defined(__SSE2__)
-        const char *pp = pos[k], *cp = color[k];
+        const char *pp = pos[k];
         const __m128d xy = _mm_cvtps_pd(load2f(pp));
         const __m128d z = _mm_cvtps_pd(load1f(pp + 8));
         clip_sse2(vs->mvp, _mm_unpacklo_pd(xy, xy), _mm_unpackhi_pd(xy, xy), _mm_unpacklo_pd(z, z),
                   _mm_set1_pd(1.0), &out[k]);
-        const __m128 one = _mm_set1_ps(1.0f), zero = _mm_setzero_ps();
-        /* r, g, b and a, or r, g, b and 1 */
-        const __m128 rg = load2f(cp);
-        const __m128 ba = _mm_unpacklo_ps(load1f(cp + 8), color4 ? load1f(cp + 12) : one);
-        const __m128 cl = _mm_min_ps(_mm_max_ps(_mm_movelh_ps(rg, ba), zero), one);
-        _mm_storeu_ps(out[k].attr, cl);
-        _mm_storeu_ps(out[k].attr + 8, cl);
-        if (!vs->texturing)
-            continue;
-        const char *tp = tex[k];
-        const __m128 st = load2f(tp);
-        const __m128 rq = tex4 ? load2f(tp + 8) : _mm_setr_ps(0.0f, 1.0f, 0.0f, 0.0f);
-        if (identity_texcoords_sse2(_mm_movelh_ps(st, rq), out[k].attr + 4))
+        if (plain_attrs(vs, color[k], color4, tex[k], tex4, &out[k]))
             continue;
 #endif
-        memcpy(p, pos[k], sizeof p);
-        memcpy(c, color[k], (color4 ? 4 : 3) * sizeof c[0]);
-        if (vs->texturing)
-            memcpy(t, tex[k], (tex4 ? 4 : 2) * sizeof t[0]);
-        const double obj[4] = {p[0], p[1], p[2], 1.0};
-        const struct hgl_vertex_in in = {obj, c, t, NULL, c};
-        hgl_transform_vertex(vs, &in, &out[k]);
+        plain_general(vs, pos[k], color[k], color4, tex[k], tex4, &out[k]);
     }
 }

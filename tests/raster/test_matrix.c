@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "math/matrix.h"
+#include "raster/kernels.h"
 #include "vertex/transform.h"
 #include "rt_common.h"
 
@@ -819,7 +820,8 @@ static void test_transform_plain(void **state)
     hgl_mat_identity(vs.texture_matrix);
     vs.texture_identity = true;
     unsigned char mem[32 * 48 + 64];
-    int checked = 0, full_products = 0;
+    int checked = 0, full_products = 0, ran[3] = {0, 0, 0};
+    static const char *const impls[3] = {"c", "sse2", "avx2"};
     for (int it = 0; it < 4000; it++) {
         for (int i = 0; i < 16; i++) {
             const unsigned r = NEXT();
@@ -842,37 +844,49 @@ static void test_transform_plain(void **state)
             col[k] = at + 12;
             tex[k] = at + 28;
         }
-        struct hgl_rvertex got[32], want[32];
-        memset(got, 0x5a, sizeof got);
-        memset(want, 0x5a, sizeof want);
-        hgl_transform_plain(&vs, n, pos, col, color4, tex, tex4, got);
-        for (size_t k = 0; k < n; k++) {
-            const float *f = fv[k];
-            const double obj[4] = {f[0], f[1], f[2], 1.0};
-            const float color[4] = {f[3], f[4], f[5], color4 ? f[6] : 1.0f};
-            const float tc[4] = {f[7], f[8], tex4 ? f[9] : 0.0f, tex4 ? f[10] : 1.0f};
-            const float normal[3] = {0.0f, 0.0f, 1.0f};
-            const struct hgl_vertex_in in = {obj, color, tc, normal, color};
-            hgl_transform_vertex(&vs, &in, &want[k]);
-            if (vs.texturing && !(tc[0] - tc[0] == 0.0f && tc[1] - tc[1] == 0.0f &&
-                                  tc[2] - tc[2] == 0.0f && tc[3] - tc[3] == 0.0f))
-                full_products++;
-            for (int c = 0; c < 4 + HGL_MAX_VARYINGS; c++) {
-                const float a = c < 4 ? got[k].clip[c] : got[k].attr[c - 4];
-                const float b = c < 4 ? want[k].clip[c] : want[k].attr[c - 4];
-                uint32_t ab, bb;
-                memcpy(&ab, &a, 4);
-                memcpy(&bb, &b, 4);
-                if (a != a && b != b)
-                    continue; /* (a NaN's payload is not a value) */
-                if (ab != bb)
-                    fail_msg("iteration %d, vertex %zu (color4 %d, tex4 %d, texturing %d): "
-                             "field %d is %08x, hgl_transform_vertex gives %08x",
-                             it, k, color4, tex4, vs.texturing, c, ab, bb);
-                checked++;
+        /* each implementation the machine has (raster/simd.c chooses the
+         * vertex stage's with the pixel loop's) */
+        for (int im = 0; im < 3; im++) {
+            if (!hgl_kernels_force(impls[im]))
+                continue;
+            ran[im]++;
+            struct hgl_rvertex got[32], want[32];
+            memset(got, 0x5a, sizeof got);
+            memset(want, 0x5a, sizeof want);
+            hgl_transform_plain(&vs, n, pos, col, color4, tex, tex4, got);
+            for (size_t k = 0; k < n; k++) {
+                const float *f = fv[k];
+                const double obj[4] = {f[0], f[1], f[2], 1.0};
+                const float color[4] = {f[3], f[4], f[5], color4 ? f[6] : 1.0f};
+                const float tc[4] = {f[7], f[8], tex4 ? f[9] : 0.0f, tex4 ? f[10] : 1.0f};
+                const float normal[3] = {0.0f, 0.0f, 1.0f};
+                const struct hgl_vertex_in in = {obj, color, tc, normal, color};
+                hgl_transform_vertex(&vs, &in, &want[k]);
+                if (vs.texturing && !(tc[0] - tc[0] == 0.0f && tc[1] - tc[1] == 0.0f &&
+                                      tc[2] - tc[2] == 0.0f && tc[3] - tc[3] == 0.0f))
+                    full_products++;
+                for (int c = 0; c < 4 + HGL_MAX_VARYINGS; c++) {
+                    const float a = c < 4 ? got[k].clip[c] : got[k].attr[c - 4];
+                    const float b = c < 4 ? want[k].clip[c] : want[k].attr[c - 4];
+                    uint32_t ab, bb;
+                    memcpy(&ab, &a, 4);
+                    memcpy(&bb, &b, 4);
+                    if (a != a && b != b)
+                        continue; /* (a NaN's payload is not a value) */
+                    if (ab != bb)
+                        fail_msg("%s, iteration %d, vertex %zu (color4 %d, tex4 %d, texturing %d): "
+                                 "field %d is %08x, hgl_transform_vertex gives %08x",
+                                 impls[im], it, k, color4, tex4, vs.texturing, c, ab, bb);
+                    checked++;
+                }
             }
         }
     }
+    /* (the best implementation again, for the tests after this one) */
+    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+        hgl_kernels_force("c");
+    print_message("plain transform: c %d, sse2 %d, avx2 %d runs\n", ran[0], ran[1], ran[2]);
+    assert_int_equal(ran[0], 4000);
     assert_true(checked > 4000 * 20);
     assert_true(full_products > 100); /* (the fallback was reached) */
 }
