@@ -352,16 +352,21 @@ static inline const size_t *tri_vertices(const struct draw_job *j, size_t t, siz
 static bool prepare(const struct draw_job *j, size_t t, size_t t0, const struct hgl_rvertex *v,
                     struct hgl_prepared *p)
 {
+    const struct hgl_rvertex *a, *b, *c, *pv;
     if (j->fused) {
-        const struct hgl_rvertex *tv = v + 3 * (t - t0);
-        return hgl_prepare_box(j->st, &tv[0], &tv[1], &tv[2], p) &&
-               hgl_prepare_finish(j->st, &tv[0], &tv[1], &tv[2], &tv[2], p);
+        a = v + 3 * (t - t0);
+        b = a + 1;
+        c = pv = a + 2;
+    } else {
+        const struct hgl_rvertex *rv = j->ctx->rverts;
+        size_t seq[4];
+        const size_t *i = tri_vertices(j, t, seq);
+        a = &rv[i[0]];
+        b = &rv[i[1]];
+        c = &rv[i[2]];
+        pv = &rv[i[3]];
     }
-    const struct hgl_rvertex *rv = j->ctx->rverts;
-    size_t seq[4];
-    const size_t *i = tri_vertices(j, t, seq);
-    return hgl_prepare_box(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], p) &&
-           hgl_prepare_finish(j->st, &rv[i[0]], &rv[i[1]], &rv[i[2]], &rv[i[3]], p);
+    return hgl_prepare_box(j->st, a, b, c, p) && hgl_prepare_finish(j->st, a, b, c, pv, p);
 }
 
 #define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)

@@ -35,13 +35,6 @@ void hgl_fold_vertex(const struct hgl_raster_state *st, const float clip[4], dou
     out[2] = w;
 }
 
-void hgl_cross3(const double a[3], const double b[3], double out[3])
-{
-    out[0] = a[1] * b[2] - a[2] * b[1];
-    out[1] = a[2] * b[0] - a[0] * b[2];
-    out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* hgl_cross3, and the sums of the magnitudes of each component's two
  * products (|a1 b2| + |a2 b1|, ...), which bound its rounding: from the same
  * products. */
@@ -56,6 +49,12 @@ static inline void cross3_mag(const double a[3], const double b[3], double out[3
     mag[0] = fabs(p0) + fabs(q0);
     mag[1] = fabs(p1) + fabs(q1);
     mag[2] = fabs(p2) + fabs(q2);
+}
+
+void hgl_cross3(const double a[3], const double b[3], double out[3])
+{
+    double mag[3]; /* (not needed here: the compiler drops it) */
+    cross3_mag(a, b, out, mag);
 }
 
 /* One axis of Blinn's box: the window range [lo, hi] of the visible part of
