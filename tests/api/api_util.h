@@ -29,6 +29,14 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+/* A uniform value in [0, 1) from the linear congruential step of *s (its
+ * top 24 bits). */
+static inline double unit_rand(unsigned *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return (double)(*s >> 8) / 16777216.0;
+}
+
 /* A context bound to a client buffer of its own. */
 struct tctx {
     OSMesaContext ctx;

@@ -656,8 +656,7 @@ static void test_perspective_clipping_ray_model(void **state)
         double tri[3][3];
         for (int i = 0; i < 3; i++)
             for (int k = 0; k < 3; k++) {
-                s = s * 1664525u + 1013904223u;
-                double u = (double)(s >> 8) / 16777216.0;
+                double u = unit_rand(&s);
                 tri[i][k] = k < 2 ? -6.0 + 12.0 * u : -14.0 + 16.0 * u;
             }
         char what[32];

@@ -30,8 +30,7 @@ static GLushort grid_idx16[(G - 1) * (G - 1) * 6];
 static unsigned rng = 12345u;
 static double frand(void)
 {
-    rng = rng * 1664525u + 1013904223u;
-    return (double)(rng >> 8) / 16777216.0;
+    return unit_rand(&rng);
 }
 
 /* Triangles all over the window at random depths, mostly small (inside a

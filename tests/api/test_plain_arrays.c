@@ -33,8 +33,7 @@ static GLushort idx16[60];
 static unsigned rng = 0x51a7u;
 static double frand(void)
 {
-    rng = rng * 1664525u + 1013904223u;
-    return (double)(rng >> 8) / 16777216.0;
+    return unit_rand(&rng);
 }
 
 static void make_vertices(void)
