@@ -346,27 +346,62 @@ static inline const size_t *tri_vertices(const struct draw_job *j, size_t t, siz
     return seq;
 }
 
-/* Set up triangle t of the batch into p; false when it draws nothing.
- * fused: v holds the vertices of the chunk of t, from triangle t0 on
- * (transform_tris). */
-static bool prepare(const struct draw_job *j, size_t t, size_t t0, const struct hgl_rvertex *v,
-                    struct hgl_prepared *p)
+/* The vertices of triangle t of the batch, the provoking one in vs[3]
+ * (fused: v holds the vertices of the chunk of t, from triangle t0 on,
+ * as transform_tris made them). */
+static inline void tri_rverts(const struct draw_job *j, size_t t, size_t t0,
+                              const struct hgl_rvertex *v, const struct hgl_rvertex *vs[4])
 {
-    const struct hgl_rvertex *a, *b, *c, *pv;
     if (j->fused) {
-        a = v + 3 * (t - t0);
-        b = a + 1;
-        c = pv = a + 2;
-    } else {
-        const struct hgl_rvertex *rv = j->ctx->rverts;
-        size_t seq[4];
-        const size_t *i = tri_vertices(j, t, seq);
-        a = &rv[i[0]];
-        b = &rv[i[1]];
-        c = &rv[i[2]];
-        pv = &rv[i[3]];
+        vs[0] = v + 3 * (t - t0);
+        vs[1] = vs[0] + 1;
+        vs[2] = vs[3] = vs[0] + 2;
+        return;
     }
-    return hgl_prepare_box(j->st, a, b, c, p) && hgl_prepare_finish(j->st, a, b, c, pv, p);
+    const struct hgl_rvertex *rv = j->ctx->rverts;
+    size_t seq[4];
+    const size_t *i = tri_vertices(j, t, seq);
+    for (int k = 0; k < 4; k++)
+        vs[k] = &rv[i[k]];
+}
+
+/* A chunk's triangles in groups of four from its first (quad: with the
+ * boxes of a group found at once, hgl_blinn_quad). */
+struct setup_group {
+    bool quad;
+    const struct hgl_rvertex *vs[4][4]; /* each triangle's tri_rverts */
+    struct hgl_box_quad q;
+};
+
+/* Set up triangle t of the chunk from t0 to t1 into p, in order (g: the
+ * group it is in, made when t is the group's first); false when it draws
+ * nothing. */
+static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
+                    const struct hgl_rvertex *v, struct setup_group *g, struct hgl_prepared *p)
+{
+    const struct hgl_rvertex *one[4], *const *vs = one;
+    if (!g->quad) {
+        tri_rverts(j, t, t0, v, one);
+    } else {
+        const int lane = (int)((t - t0) & 3u);
+        if (lane == 0) {
+            const size_t n = t1 - t < 4 ? t1 - t : 4;
+            const struct hgl_rvertex *tri[4][3];
+            for (size_t k = 0; k < n; k++) {
+                tri_rverts(j, t + k, t0, v, g->vs[k]);
+                memcpy(tri[k], g->vs[k], sizeof tri[k]);
+            }
+            hgl_blinn_quad(j->st, tri, (int)n, &g->q);
+        }
+        vs = g->vs[lane];
+        if (g->q.decided >> lane & 1u) {
+            if (!(g->q.drawn >> lane & 1u) || !hgl_setup_box_quad(j->st, &g->q, lane, &p->tri))
+                return false;
+            return hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
+        }
+    }
+    return hgl_prepare_box(j->st, vs[0], vs[1], vs[2], p) &&
+           hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
 }
 
 #define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
@@ -429,9 +464,10 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
      * that a field of triangles mostly refused (sub-pixel ones) writes a
      * few slots over and over, in the cache, rather than a slot each. */
     size_t kept = 0;
+    struct setup_group g = {.quad = hgl_box_quad_ok()};
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
-        if (!prepare(j, t, t0, made, p))
+        if (!prepare(j, t, t0, t1, made, &g, p))
             continue;
         struct tile_span *s = &span[kept++];
         *s = box_tiles(p, tw);
@@ -467,12 +503,13 @@ static void raster_job(void *arg, int index, int count)
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
         struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
+        struct setup_group g = {.quad = hgl_box_quad_ok()};
         for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
             const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
             if (j->fused)
                 transform_tris(j, t0, t1, made);
             for (size_t t = t0; t < t1; t++)
-                if (prepare(j, t, t0, made, &p))
+                if (prepare(j, t, t0, t1, made, &g, &p))
                     hgl_raster_prepared(j->st, &ctx->fb, &p,
                                         (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         }

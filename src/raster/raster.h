@@ -207,6 +207,25 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                       struct hgl_tri_setup *tri);
 
+/* The first step of hgl_setup_box for four triangles at once, where the
+ * CPU runs the AVX2 stages (hgl_box_quad_ok): the folded vertices and
+ * Blinn's box of each triangle that is in front of the eye and a pixel
+ * inside the clip rectangle (blinn_inside_box's case, the usual one), with
+ * the same operations, so the same bits, as hgl_setup_box.  Lane k is
+ * triangle tri[k] (k < n; the rest are ignored). */
+struct hgl_box_quad {
+    double v[3][3][4];  /* vertex i's X, Y and w, lane by lane */
+    int x0[4], y0[4], x1[4], y1[4]; /* the boxes (drawn lanes) */
+    unsigned decided;   /* lanes of that case: their box is known here */
+    unsigned drawn;     /* of those, the ones whose box holds a pixel centre */
+};
+bool hgl_box_quad_ok(void);
+void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
+                    int n, struct hgl_box_quad *q);
+/* hgl_setup_box of a drawn lane of q, from its folded vertices and box. */
+bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
+                        struct hgl_tri_setup *tri);
+
 /* Does the edge (a, b, c) (already sign-adjusted) own pixel centre (px, py)? */
 static inline bool hgl_edge_inside(const double e[3], double px, double py)
 {

@@ -271,6 +271,8 @@ bool hgl_setup_triangle(const struct hgl_raster_state *st, const struct hgl_rver
     return hgl_setup_box(st, v0, v1, v2, tri) && hgl_setup_finish(st, v0, v1, v2, tri);
 }
 
+static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup *tri);
+
 bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                    const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                    struct hgl_tri_setup *tri)
@@ -282,7 +284,14 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
     /* the box first: most of a sub-pixel triangle's setup ends here */
     if (!hgl_blinn_box(V, st->clip, &tri->box))
         return false;
+    return setup_edges(st, tri);
+}
 
+/* The rest of hgl_setup_box, from the folded vertices tri->v and the box:
+ * the edge functions, the determinant, the facing and culling. */
+static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
+{
+    double (*V)[3] = tri->v;
     double (*mag)[3] = tri->mag;
     cross3_mag(V[1], V[2], tri->e[0], mag[0]);
     cross3_mag(V[2], V[0], tri->e[1], mag[1]);
@@ -307,6 +316,123 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
     tri->front = (det > 0.0) == st->front_is_ccw;
     return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
              ((st->cull & HGL_CULL_BACK) && !tri->front));
+}
+
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+
+#include "kernels.h"
+
+#define AVX2 __attribute__((target("avx2")))
+
+bool hgl_box_quad_ok(void)
+{
+    return hgl_kernels() == &hgl_kernels_avx2;
+}
+
+/* hgl_blinn_quad: lane k of each vector is triangle k.  fold3's finiteness
+ * test (hgl_finite4f's sum, in float), hgl_fold_vertex's products and sum,
+ * blinn_start's reciprocals (one division for a constant w gives each of
+ * them), then blinn_inside_box's extent, margins and pixels: ceil and floor
+ * of values well inside the int range are the truncation moved by one
+ * where it went the wrong way. */
+AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
+                                 const struct hgl_rvertex *const tri[4][3], int n,
+                                 struct hgl_box_quad *q)
+{
+    const __m256d sx = _mm256_set1_pd(st->sx), sy = _mm256_set1_pd(st->sy);
+    const __m256d ox = _mm256_set1_pd(st->ox), oy = _mm256_set1_pd(st->oy);
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    __m128 finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    __m256d front = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    __m256d mnx = zero, mxx = zero, mny = zero, mxy = zero;
+    for (int i = 0; i < 3; i++) {
+        __m128 x = _mm_loadu_ps(tri[0][i]->clip), y = _mm_loadu_ps(tri[n > 1][i]->clip);
+        __m128 z = _mm_loadu_ps(tri[n > 2 ? 2 : 0][i]->clip);
+        __m128 w = _mm_loadu_ps(tri[n > 3 ? 3 : 0][i]->clip);
+        _MM_TRANSPOSE4_PS(x, y, z, w);
+        const __m128 s = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_sub_ps(x, x), _mm_sub_ps(y, y)),
+                                               _mm_sub_ps(z, z)),
+                                    _mm_sub_ps(w, w));
+        finite = _mm_and_ps(finite, _mm_cmpeq_ps(s, _mm_setzero_ps()));
+        const __m256d W = _mm256_cvtps_pd(w);
+        const __m256d X = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(x), sx), _mm256_mul_pd(W, ox));
+        const __m256d Y = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(y), sy), _mm256_mul_pd(W, oy));
+        _mm256_storeu_pd(q->v[i][0], X);
+        _mm256_storeu_pd(q->v[i][1], Y);
+        _mm256_storeu_pd(q->v[i][2], W);
+        front = _mm256_and_pd(front, _mm256_cmp_pd(W, zero, _CMP_GT_OQ));
+        const __m256d iw = _mm256_div_pd(one, W);
+        const __m256d px = _mm256_mul_pd(X, iw), py = _mm256_mul_pd(Y, iw);
+        /* (min and max in blinn_inside_box's order: ((p0, p1), p2)) */
+        mnx = i ? _mm256_min_pd(mnx, px) : px;
+        mxx = i ? _mm256_max_pd(mxx, px) : px;
+        mny = i ? _mm256_min_pd(mny, py) : py;
+        mxy = i ? _mm256_max_pd(mxy, py) : py;
+    }
+    const struct hgl_rect c = st->clip;
+    __m256d in = _mm256_and_pd(_mm256_cmp_pd(mnx, _mm256_set1_pd(c.x0 + 1.0), _CMP_GE_OQ),
+                               _mm256_cmp_pd(mxx, _mm256_set1_pd(c.x1 - 1.0), _CMP_LE_OQ));
+    in = _mm256_and_pd(in, _mm256_cmp_pd(mny, _mm256_set1_pd(c.y0 + 1.0), _CMP_GE_OQ));
+    in = _mm256_and_pd(in, _mm256_cmp_pd(mxy, _mm256_set1_pd(c.y1 - 1.0), _CMP_LE_OQ));
+    q->decided = (unsigned)(_mm256_movemask_pd(_mm256_and_pd(in, front)) &
+                            _mm_movemask_ps(finite)) & ((1u << n) - 1u);
+    if (!q->decided)
+        return;
+    const __m256d sign = _mm256_set1_pd(-0.0), rel = _mm256_set1_pd(1e-12);
+    const __m256d abs_ = _mm256_set1_pd(1e-9), half = _mm256_set1_pd(0.5);
+    const __m256d lox = _mm256_ceil_pd(_mm256_sub_pd(
+        _mm256_sub_pd(mnx, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mnx)), abs_)));
+    const __m256d hix = _mm256_floor_pd(_mm256_add_pd(
+        _mm256_sub_pd(mxx, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mxx)), abs_)));
+    const __m256d loy = _mm256_ceil_pd(_mm256_sub_pd(
+        _mm256_sub_pd(mny, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mny)), abs_)));
+    const __m256d hiy = _mm256_floor_pd(_mm256_add_pd(
+        _mm256_sub_pd(mxy, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mxy)), abs_)));
+    /* a pixel centre on both axes: x0 < x1 and y0 < y1 */
+    const __m256d some = _mm256_and_pd(_mm256_cmp_pd(lox, hix, _CMP_LE_OQ),
+                                       _mm256_cmp_pd(loy, hiy, _CMP_LE_OQ));
+    q->drawn = q->decided & (unsigned)_mm256_movemask_pd(some);
+    if (!q->drawn)
+        return;
+    const __m128i ione = _mm_set1_epi32(1);
+    _mm_storeu_si128((__m128i *)(void *)q->x0, _mm256_cvttpd_epi32(lox));
+    _mm_storeu_si128((__m128i *)(void *)q->y0, _mm256_cvttpd_epi32(loy));
+    _mm_storeu_si128((__m128i *)(void *)q->x1, _mm_add_epi32(_mm256_cvttpd_epi32(hix), ione));
+    _mm_storeu_si128((__m128i *)(void *)q->y1, _mm_add_epi32(_mm256_cvttpd_epi32(hiy), ione));
+}
+
+void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
+                    int n, struct hgl_box_quad *q)
+{
+    q->decided = q->drawn = 0;
+    if (n > 0 && hgl_box_quad_ok())
+        blinn_quad_avx2(st, tri, n > 4 ? 4 : n, q);
+}
+#else
+bool hgl_box_quad_ok(void)
+{
+    return false;
+}
+
+void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
+                    int n, struct hgl_box_quad *q)
+{
+    (void)st;
+    (void)tri;
+    (void)n;
+    q->decided = q->drawn = 0; /* (every lane to hgl_setup_box) */
+}
+#endif
+
+bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
+                        struct hgl_tri_setup *tri)
+{
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++)
+            tri->v[i][k] = q->v[i][k][lane];
+    tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
+    return setup_edges(st, tri);
 }
 
 bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,

@@ -14,7 +14,9 @@
  *    at pixel centres (never both, never neither);
  *  - Blinn boxes are supersets of brute-force coverage, with trivial
  *    rejection, w <= 0 rejection and the x = 0, w = 0 vertex;
- *  - degenerate and non-finite input.
+ *  - degenerate and non-finite input;
+ *  - the boxes of four triangles at once (hgl_blinn_quad) against
+ *    hgl_setup_box one by one, bit for bit.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -27,6 +29,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "raster/kernels.h"
 #include "raster/raster.h"
 #include "rt_common.h"
 #include "rt_rvertex.h"
@@ -842,6 +845,130 @@ static void test_degenerate_nonfinite(void **state)
         fail_msg("%d non-finite inputs accepted", bad);
 }
 
+/* ---- four boxes at once ------------------------------------------------- */
+
+/* A vertex for the quad test: mostly a small triangle's (around window
+ * point (cx, cy), within `span` pixels, w from 1e-3 to 1e3), else one of
+ * the cases the quad path must leave to hgl_setup_box or refuse as it
+ * does: near or beyond the clip rectangle's edges, w <= 0, not finite. */
+static void quad_vertex(struct rt_rng *rng, const struct hgl_raster_state *st, double cx, double cy,
+                        double span, double w, struct hgl_rvertex *v)
+{
+    double X = cx + rt_range(rng, -span / 2, span / 2), Y = cy + rt_range(rng, -span / 2, span / 2);
+    if (rt_int(rng, 0, 7) == 0) {
+        /* on a column or row of centres, exactly (with a w of a power of
+         * two, the clip coordinates of the first viewport are exact floats) */
+        if (rt_int(rng, 0, 1))
+            X = floor(X) + 0.5;
+        else
+            Y = floor(Y) + 0.5;
+        w = exp2(round(log2(w)));
+    }
+    const int odd = (int)rt_int(rng, 0, 39);
+    if (odd == 0)
+        X = st->clip.x0 + rt_range(rng, -1.5, 1.5); /* at the clip's edges */
+    else if (odd == 1)
+        Y = st->clip.y1 + rt_range(rng, -1.5, 1.5);
+    else if (odd == 2)
+        X = st->clip.x1 - 1.0; /* exactly a pixel inside */
+    else if (odd == 3)
+        w = -w;
+    else if (odd == 4)
+        w = 0.0;
+    /* window (X, Y) back to clip coordinates */
+    double c[4] = {(X - st->ox) / st->sx * w, (Y - st->oy) / st->sy * w,
+                   rt_range(rng, -1, 1) * w, w};
+    if (w == 0.0) {
+        c[0] = rt_range(rng, -1, 1);
+        c[1] = rt_range(rng, -1, 1);
+    }
+    static const double odd_values[] = {INFINITY, -INFINITY, NAN, 3e38, 1e-40};
+    if (odd >= 5 && odd < 8)
+        c[rt_int(rng, 0, 3)] = odd_values[rt_int(rng, 0, 4)];
+    rt_rvertex(v, c[0], c[1], c[2], c[3]);
+}
+
+static void test_blinn_quad_matches(void **state)
+{
+    (void)state;
+    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    struct rt_rng rng = {0x5e7000b};
+    int ran[3] = {0}, decided = 0, drawn = 0, undecided = 0, refused = 0, checked = 0;
+    for (int im = 0; im < 3; im++) {
+        if (!hgl_kernels_force(impls[im]))
+            continue;
+        ran[im]++;
+        for (int iter = 0; iter < 6000; iter++) {
+            /* the viewport, clip rectangle (negative, as the depth offset's
+             * setup of outlines has, or empty) and culling vary */
+            struct hgl_raster_state st = make_state(0, 0, FW, FH);
+            if (iter % 5 == 1)
+                st = make_state(-FW, -20, FW, FH + 7);
+            if (iter % 5 == 1)
+                st.clip = (struct hgl_rect){-FW, -20, 0, FH - 13};
+            if (iter % 97 == 0)
+                st.clip.x1 = st.clip.x0; /* empty */
+            st.cull = (unsigned)(iter % 7 == 0 ? HGL_CULL_BACK : iter % 7 == 1 ? HGL_CULL_FRONT : 0);
+            const int n = 1 + (int)rt_int(&rng, 0, 3);
+            struct hgl_rvertex v[4][3];
+            const struct hgl_rvertex *tri[4][3];
+            for (int k = 0; k < n; k++) {
+                const double cx = rt_range(&rng, st.clip.x0 + 2, st.clip.x1 - 2);
+                const double cy = rt_range(&rng, st.clip.y0 + 2, st.clip.y1 - 2);
+                const double span = k % 2 ? 0.7 : rt_range(&rng, 0.5, 6);
+                const double w = pow(10.0, rt_range(&rng, -3, 3));
+                const bool same_w = rt_int(&rng, 0, 1) == 0;
+                for (int i = 0; i < 3; i++) {
+                    quad_vertex(&rng, &st, cx, cy, span,
+                                same_w ? w : pow(10.0, rt_range(&rng, -3, 3)), &v[k][i]);
+                    tri[k][i] = &v[k][i];
+                }
+            }
+            struct hgl_box_quad q;
+            memset(&q, 0xa5, sizeof q);
+            hgl_blinn_quad(&st, tri, n, &q);
+            assert_true((q.drawn & ~q.decided) == 0u && (q.decided >> n) == 0u);
+            if (im < 2)
+                assert_int_equal(q.decided, 0u); /* (the quad path is AVX2's) */
+            for (int k = 0; k < n; k++) {
+                struct hgl_tri_setup want, got;
+                memset(&want, 0, sizeof want);
+                memset(&got, 0, sizeof got);
+                const bool w_ok = hgl_setup_box(&st, tri[k][0], tri[k][1], tri[k][2], &want);
+                bool g_ok;
+                if (q.decided >> k & 1u) {
+                    decided++;
+                    drawn += (int)(q.drawn >> k & 1u);
+                    g_ok = (q.drawn >> k & 1u) && hgl_setup_box_quad(&st, &q, k, &got);
+                } else {
+                    undecided++;
+                    g_ok = hgl_setup_box(&st, tri[k][0], tri[k][1], tri[k][2], &got);
+                }
+                refused += !w_ok;
+                checked++;
+                if (g_ok != w_ok)
+                    fail_msg("%s, group %d, triangle %d: quad says %d, hgl_setup_box %d",
+                             impls[im], iter, k, g_ok, w_ok);
+                if (w_ok && memcmp(&got, &want, sizeof got) != 0)
+                    fail_msg("%s, group %d, triangle %d: the setups differ (box [%d,%d)x[%d,%d) "
+                             "and [%d,%d)x[%d,%d))",
+                             impls[im], iter, k, got.box.x0, got.box.x1, got.box.y0, got.box.y1,
+                             want.box.x0, want.box.x1, want.box.y0, want.box.y1);
+            }
+        }
+    }
+    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+        hgl_kernels_force("c");
+    print_message("quad boxes: %d triangles (%d decided, %d of them drawn; %d left to "
+                  "hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
+                  checked, decided, drawn, undecided, refused, ran[0], ran[1], ran[2]);
+    assert_int_equal(ran[0], 1);
+    if (ran[2]) { /* each outcome reached */
+        assert_true(decided > 3000 && drawn > 1000 && decided - drawn > 1000);
+        assert_true(undecided > 3000 && refused > decided - drawn);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -856,6 +983,7 @@ int main(void)
         cmocka_unit_test(test_blinn_all_behind),
         cmocka_unit_test(test_blinn_point_at_infinity),
         cmocka_unit_test(test_degenerate_nonfinite),
+        cmocka_unit_test(test_blinn_quad_matches),
     };
     return cmocka_run_group_tests_name("raster_setup", tests, NULL, NULL);
 }
