@@ -330,13 +330,15 @@ void hgl_lighting_init(struct hgl_context *ctx);
 void hgl_track_color_material(struct hgl_context *ctx, const float color[4]);
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v);
 /* hgl_light_emitted with the lighting state ls (a copy of the context's,
- * into which the color material is tracked instead) and the normal matrix
- * nm (hgl_normal_matrix): the context is only read, so threads can light
- * at once, each with its own copy.  A vertex's color depends only on its
- * own elements (the color material takes the vertex's own color), so a
- * copy taken before a draw lights every vertex of it as the context would. */
+ * into which the color material is tracked instead), the normal matrix
+ * nm (hgl_normal_matrix) and prep (hgl_light_prepare of ls, which the
+ * color material leaves as it is): the context is only read, so threads
+ * can light at once, each with its own copy.  A vertex's color depends only
+ * on its own elements (the color material takes the vertex's own color),
+ * so a copy taken before a draw lights every vertex of it as the context
+ * would. */
 void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
-                    struct hgl_vertex *v);
+                    const struct hgl_light_prep *prep, struct hgl_vertex *v);
 /* The matrix that takes normals to eye space (cached in the context). */
 const double *hgl_normal_matrix(struct hgl_context *ctx);
 

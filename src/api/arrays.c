@@ -498,8 +498,11 @@ static void gather_job(void *arg, int index, int count)
     hgl_pool_range(g->count, index, count, &lo, &hi);
     /* (lit with a copy of the lighting state of its own: hgl_light_with) */
     struct hgl_lighting light;
-    if (g->nm)
+    struct hgl_light_prep prep;
+    if (g->nm) {
         light = ctx->lighting;
+        hgl_light_prepare(&light, &prep);
+    }
     for (size_t k = lo; k < hi; k++) {
         size_t i = draw_element(indices, itype, first, k);
         struct hgl_vertex *v = &ctx->verts[k];
@@ -514,7 +517,7 @@ static void gather_job(void *arg, int index, int count)
         }
         gather_element(ctx, &g->st, i, v);
         if (g->nm)
-            hgl_light_with(ctx, &light, g->nm, v);
+            hgl_light_with(ctx, &light, g->nm, &prep, v);
         else
             hgl_finish_vertex(ctx, v); /* (unlit: the color copied) */
     }

@@ -439,11 +439,13 @@ const double *hgl_normal_matrix(struct hgl_context *ctx)
 
 void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v)
 {
-    hgl_light_with(ctx, &ctx->lighting, hgl_normal_matrix(ctx), v);
+    struct hgl_light_prep prep;
+    hgl_light_prepare(&ctx->lighting, &prep);
+    hgl_light_with(ctx, &ctx->lighting, hgl_normal_matrix(ctx), &prep, v);
 }
 
 void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
-                    struct hgl_vertex *v)
+                    const struct hgl_light_prep *prep, struct hgl_vertex *v)
 {
     if (ctx->color_material)
         track_into(ctx, ls, v->color);
@@ -466,9 +468,9 @@ void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, cons
             for (int k = 0; k < 3; k++)
                 n[k] /= l;
     }
-    hgl_light_vertex(ls, 0, eye, n, v->color);
+    hgl_light_vertex_prep(ls, prep, 0, eye, n, v->color);
     if (ls->two_side)
-        hgl_light_vertex(ls, 1, eye, n, v->back_color);
+        hgl_light_vertex_prep(ls, prep, 1, eye, n, v->back_color);
     else
         memcpy(v->back_color, v->color, sizeof v->back_color);
 }

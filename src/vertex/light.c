@@ -15,6 +15,7 @@
 #include "light.h"
 
 #include <math.h>
+#include <stdbool.h>
 
 static double dot3(const double a[3], const double b[3])
 {
@@ -34,8 +35,48 @@ static float clamp01(double c)
     return c > 0.0 ? (c < 1.0 ? (float)c : 1.0f) : 0.0f;
 }
 
+#define PI 3.14159265358979323846
+
+void hgl_light_prepare(const struct hgl_lighting *l, struct hgl_light_prep *p)
+{
+    p->n = 0;
+    for (int i = 0; i < HGL_MAX_LIGHTS; i++) {
+        const struct hgl_light *li = &l->light[i];
+        if (!li->enabled)
+            continue;
+        const int j = p->n++;
+        p->light[j] = li;
+        if (li->position[3] != 0.0) {
+            for (int k = 0; k < 3; k++)
+                p->p[j][k] = li->position[k] / li->position[3];
+        } else {
+            for (int k = 0; k < 3; k++)
+                p->p[j][k] = li->position[k];
+            normalize3(p->p[j]);
+            /* (the eye direction (0, 0, 1) of an infinite viewer) */
+            for (int k = 0; k < 3; k++)
+                p->h[j][k] = p->p[j][k] + (k == 2 ? 1.0 : 0.0);
+            normalize3(p->h[j]);
+        }
+        if (li->spot_cutoff != 180.0) {
+            for (int k = 0; k < 3; k++)
+                p->sd[j][k] = li->spot_direction[k];
+            normalize3(p->sd[j]);
+            p->cutoff[j] = cos(li->spot_cutoff * (PI / 180.0));
+        }
+    }
+}
+
 void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4],
                       const double normal[3], float out[4])
+{
+    struct hgl_light_prep p;
+    hgl_light_prepare(l, &p);
+    hgl_light_vertex_prep(l, &p, face, eye, normal, out);
+}
+
+void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                           const double eye[4], const double normal[3], float out[4])
 {
     const struct hgl_material *m = &l->material[face];
     double n[3] = {normal[0], normal[1], normal[2]};
@@ -57,14 +98,13 @@ void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4
     for (int k = 0; k < 3; k++)
         c[k] = m->emission[k] + m->ambient[k] * l->model_ambient[k];
 
-    for (int i = 0; i < HGL_MAX_LIGHTS; i++) {
-        const struct hgl_light *li = &l->light[i];
-        if (!li->enabled)
-            continue;
+    for (int j = 0; j < p->n; j++) {
+        const struct hgl_light *li = p->light[j];
         double vp[3], att = 1.0;
-        if (li->position[3] != 0.0) {
+        const bool positional = li->position[3] != 0.0;
+        if (positional) {
             for (int k = 0; k < 3; k++)
-                vp[k] = li->position[k] / li->position[3] - v[k];
+                vp[k] = p->p[j][k] - v[k];
             double d = sqrt(dot3(vp, vp));
             double den = li->constant_attenuation + li->linear_attenuation * d +
                          li->quadratic_attenuation * d * d;
@@ -72,16 +112,13 @@ void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4
             normalize3(vp);
         } else {
             for (int k = 0; k < 3; k++)
-                vp[k] = li->position[k];
-            normalize3(vp);
+                vp[k] = p->p[j][k];
         }
         double spot = 1.0;
         if (li->spot_cutoff != 180.0) {
-            double sd[3] = {li->spot_direction[0], li->spot_direction[1], li->spot_direction[2]};
-            normalize3(sd);
-            double cosang = -dot3(vp, sd);
-            double cutoff = cos(li->spot_cutoff * (3.14159265358979323846 / 180.0));
-            spot = cosang >= cutoff ? pow(cosang > 0.0 ? cosang : 0.0, li->spot_exponent) : 0.0;
+            double cosang = -dot3(vp, p->sd[j]);
+            spot = cosang >= p->cutoff[j] ? pow(cosang > 0.0 ? cosang : 0.0, li->spot_exponent)
+                                          : 0.0;
         }
         double f = att * spot;
         if (f == 0.0)
@@ -92,8 +129,15 @@ void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4
         /* f_i: a light behind the surface gives it no highlight, even where
          * the half vector is in front of it */
         if (ndotvp > 0.0) {
-            double h[3] = {vp[0] + ve[0], vp[1] + ve[1], vp[2] + ve[2]};
-            normalize3(h);
+            double h[3];
+            if (positional || l->local_viewer) {
+                for (int k = 0; k < 3; k++)
+                    h[k] = vp[k] + ve[k];
+                normalize3(h);
+            } else {
+                for (int k = 0; k < 3; k++)
+                    h[k] = p->h[j][k];
+            }
             double nh = dot3(n, h);
             if (nh > 0.0)
                 spec = m->shininess == 0.0 ? 1.0 : pow(nh, m->shininess);

@@ -41,4 +41,21 @@ struct hgl_lighting {
 void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4],
                       const double n[3], float out[4]);
 
+/* What hgl_light_vertex computes of the enabled lights that is the same at
+ * every vertex: for a draw's vertices, found once (hgl_light_prepare) from
+ * the lights and the viewer, which the materials (the color material
+ * changes them vertex by vertex) do not enter. */
+struct hgl_light_prep {
+    int n; /* the enabled lights, in order */
+    const struct hgl_light *light[HGL_MAX_LIGHTS];
+    double p[HGL_MAX_LIGHTS][3];  /* positional: position / its w; directional: unit VP */
+    double h[HGL_MAX_LIGHTS][3];  /* directional, infinite viewer: the unit half vector */
+    double sd[HGL_MAX_LIGHTS][3]; /* a spotlight's unit direction */
+    double cutoff[HGL_MAX_LIGHTS]; /* and the cosine of its cutoff */
+};
+void hgl_light_prepare(const struct hgl_lighting *l, struct hgl_light_prep *p);
+/* hgl_light_vertex with p = hgl_light_prepare(l): the same bits. */
+void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                           const double eye[4], const double n[3], float out[4]);
+
 #endif

@@ -6,7 +6,9 @@
  *    positional with w != 1 and w < 0, spotlights of random cutoff and
  *    exponent, attenuation; random materials with negative and > 1
  *    components, shininess 0..128; local viewer on and off; non-unit
- *    normals; eye positions with w != 1; front and back face), to 1e-6;
+ *    normals; eye positions with w != 1; front and back face), to 1e-6,
+ *    and a second vertex lit with the first one's hgl_light_prepare after
+ *    its material changed (as a draw with a color material lights);
  *  - targeted cases whose values are worked out by hand in the test: the
  *    spot cutoff edge, shininess 0 and 128, f_i (specular although
  *    n . VP < 0), directional lights ignore attenuation, alpha is the
@@ -87,7 +89,7 @@ static void test_random(void **state)
     (void)state;
     uint64_t s = 0x1234abcdull;
     const int N = 200000;
-    int redrawn = 0, interior = 0, channels = 0, fails = 0;
+    int redrawn = 0, interior = 0, channels = 0, fails = 0, reused = 0;
     double worst = 0.0;
     for (int c = 0; c < N; c++) {
         struct lr_model m;
@@ -129,12 +131,37 @@ static void test_random(void **state)
                         "%.8f)\n",
                         c, face, got[0], got[1], got[2], got[3], want[0], want[1], want[2],
                         want[3]);
+        /* A draw lights all its vertices with one hgl_light_prepare, made
+         * before the color material changes the materials: another vertex,
+         * normal and face, with new ambient and diffuse colors, lit with
+         * the first one's. */
+        struct hgl_lighting h;
+        to_hgl(&m, &h);
+        struct hgl_light_prep prep;
+        hgl_light_prepare(&h, &prep);
+        const double V2[4] = {lr_uf(&s, -8, 8), lr_uf(&s, -8, 8), lr_uf(&s, -15, -0.5), 1.0};
+        double n2[3], want2[4];
+        lr_rand_dir(&s, 1.0, n2);
+        const int face2 = lr_int(&s, 2);
+        lr_rand_color(&s, 0.0, 1.0, m.mat[face2].amb);
+        lr_rand_color(&s, 0.0, 1.0, m.mat[face2].dif);
+        if (lr_eval(&m, face2, V2, n2, want2))
+            continue; /* (near a discontinuity) */
+        to_hgl(&m, &h); /* (the materials' change, as track_into makes it) */
+        float got2[4];
+        hgl_light_vertex_prep(&h, &prep, face2, V2, n2, got2);
+        reused++;
+        for (int k = 0; k < 4; k++)
+            if (fabs((double)got2[k] - want2[k]) > TOL && fails++ < 5)
+                print_error("case %d, the draw's second vertex: channel %d is %.8f, expected "
+                            "%.8f\n", c, k, got2[k], want2[k]);
     }
     printf("lighting_equation random: %d cases (%d redrawn near discontinuities), %.1f%% of "
            "channels unclamped, worst error %.3g\n",
            N, redrawn, 100.0 * interior / channels, worst);
     /* The cases must exercise the equation, not only its clamps. */
     assert_true(interior > channels / 2);
+    assert_true(reused > N / 2);
     assert_int_equal(fails, 0);
 }
 
