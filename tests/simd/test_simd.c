@@ -250,8 +250,11 @@ static void check_ftex(const struct hgl_kernels *k)
         const int x0 = (int)(next() % 1000), room = HGL_CHUNK - x0 % HGL_CHUNK;
         const int n = 1 + (int)(next() % (unsigned)room);
         uint8_t cov[HGL_CHUNK], want[HGL_CHUNK * 4], got[HGL_CHUNK * 4];
+        /* (a third of the chunks sparse: vectors of one or two pixels to
+         * draw, which the AVX2 stage fetches without a gather) */
+        const bool sparse = it % 3 == 0;
         for (int i = 0; i < n; i++)
-            cov[i] = next() % 4 != 0;
+            cov[i] = sparse ? next() % 6 == 0 : next() % 4 != 0;
         memset(want, 0x5a, sizeof want);
         memset(got, 0x5a, sizeof got);
         hgl_kernels_c.ftex(&a, x0, n, cov, want);
