@@ -216,8 +216,11 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
 struct hgl_box_quad {
     double v[3][3][4];  /* vertex i's X, Y and w, lane by lane */
     int x0[4], y0[4], x1[4], y1[4]; /* the boxes (drawn lanes) */
+    double e[3][3][4], mag[3][3][4], det[4]; /* hgl_tri_setup's (edges lanes) */
     unsigned decided;   /* lanes of that case: their box is known here */
     unsigned drawn;     /* of those, the ones whose box holds a pixel centre */
+    unsigned edges;     /* of those, the ones whose edges and determinant are
+                           known here too (the sign of det beyond doubt) */
 };
 bool hgl_box_quad_ok(void);
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],

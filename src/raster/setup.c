@@ -346,6 +346,7 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
     __m128 finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
     __m256d front = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     __m256d mnx = zero, mxx = zero, mny = zero, mxy = zero;
+    __m256d V[3][3]; /* vertex i's X, Y, w */
     for (int i = 0; i < 3; i++) {
         __m128 x = _mm_loadu_ps(tri[0][i]->clip), y = _mm_loadu_ps(tri[n > 1][i]->clip);
         __m128 z = _mm_loadu_ps(tri[n > 2 ? 2 : 0][i]->clip);
@@ -361,6 +362,9 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
         _mm256_storeu_pd(q->v[i][0], X);
         _mm256_storeu_pd(q->v[i][1], Y);
         _mm256_storeu_pd(q->v[i][2], W);
+        V[i][0] = X;
+        V[i][1] = Y;
+        V[i][2] = W;
         front = _mm256_and_pd(front, _mm256_cmp_pd(W, zero, _CMP_GT_OQ));
         const __m256d iw = _mm256_div_pd(one, W);
         const __m256d px = _mm256_mul_pd(X, iw), py = _mm256_mul_pd(Y, iw);
@@ -400,12 +404,41 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
     _mm_storeu_si128((__m128i *)(void *)q->y0, _mm256_cvttpd_epi32(loy));
     _mm_storeu_si128((__m128i *)(void *)q->x1, _mm_add_epi32(_mm256_cvttpd_epi32(hix), ione));
     _mm_storeu_si128((__m128i *)(void *)q->y1, _mm_add_epi32(_mm256_cvttpd_epi32(hiy), ione));
+    /* setup_edges: cross3_mag of (V1, V2), (V2, V0), (V0, V1), the
+     * determinant and its bound, where the bound decides the sign (the
+     * other lanes: setup_edges, with its exact test) */
+    static const int pair[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+    __m256d e[3][3], mag[3][3];
+    for (int k = 0; k < 3; k++) {
+        const __m256d *a = V[pair[k][0]], *b = V[pair[k][1]];
+        const __m256d p[3] = {_mm256_mul_pd(a[1], b[2]), _mm256_mul_pd(a[2], b[0]), _mm256_mul_pd(a[0], b[1])};
+        const __m256d m[3] = {_mm256_mul_pd(a[2], b[1]), _mm256_mul_pd(a[0], b[2]), _mm256_mul_pd(a[1], b[0])};
+        for (int u = 0; u < 3; u++) {
+            e[k][u] = _mm256_sub_pd(p[u], m[u]);
+            mag[k][u] = _mm256_add_pd(_mm256_andnot_pd(sign, p[u]), _mm256_andnot_pd(sign, m[u]));
+            _mm256_storeu_pd(q->e[k][u], e[k][u]);
+            _mm256_storeu_pd(q->mag[k][u], mag[k][u]);
+        }
+    }
+    const __m256d t0 = _mm256_mul_pd(V[0][0], e[0][0]), t1 = _mm256_mul_pd(V[0][1], e[0][1]),
+                  t2 = _mm256_mul_pd(V[0][2], e[0][2]);
+    const __m256d det = _mm256_add_pd(_mm256_add_pd(t0, t1), t2);
+    __m256d bound = _mm256_add_pd(_mm256_andnot_pd(sign, t0), _mm256_andnot_pd(sign, t1));
+    bound = _mm256_add_pd(bound, _mm256_andnot_pd(sign, t2));
+    for (int u = 0; u < 3; u++)
+        bound = _mm256_add_pd(bound, _mm256_mul_pd(_mm256_andnot_pd(sign, V[0][u]), mag[0][u]));
+    bound = _mm256_mul_pd(_mm256_set1_pd(1e-15), bound);
+    /* (|det| > bound is false for a det not finite, as bound is then
+     * infinite or NaN: setup_edges refuses those) */
+    const __m256d sure = _mm256_cmp_pd(_mm256_andnot_pd(sign, det), bound, _CMP_GT_OQ);
+    _mm256_storeu_pd(q->det, det);
+    q->edges = q->drawn & (unsigned)_mm256_movemask_pd(sure);
 }
 
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
                     int n, struct hgl_box_quad *q)
 {
-    q->decided = q->drawn = 0;
+    q->decided = q->drawn = q->edges = 0;
     if (n > 0 && hgl_box_quad_ok())
         blinn_quad_avx2(st, tri, n > 4 ? 4 : n, q);
 }
@@ -421,7 +454,7 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
     (void)st;
     (void)tri;
     (void)n;
-    q->decided = q->drawn = 0; /* (every lane to hgl_setup_box) */
+    q->decided = q->drawn = q->edges = 0; /* (every lane to hgl_setup_box) */
 }
 #endif
 
@@ -432,7 +465,17 @@ bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_
         for (int k = 0; k < 3; k++)
             tri->v[i][k] = q->v[i][k][lane];
     tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
-    return setup_edges(st, tri);
+    if (!(q->edges >> lane & 1u))
+        return setup_edges(st, tri);
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++) {
+            tri->e[i][k] = q->e[i][k][lane];
+            tri->mag[i][k] = q->mag[i][k][lane];
+        }
+    tri->det = q->det[lane];
+    tri->front = (tri->det > 0.0) == st->front_is_ccw;
+    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
+             ((st->cull & HGL_CULL_BACK) && !tri->front));
 }
 
 bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,

@@ -15,8 +15,8 @@
  *  - Blinn boxes are supersets of brute-force coverage, with trivial
  *    rejection, w <= 0 rejection and the x = 0, w = 0 vertex;
  *  - degenerate and non-finite input;
- *  - the boxes of four triangles at once (hgl_blinn_quad) against
- *    hgl_setup_box one by one, bit for bit.
+ *  - the boxes, edges and determinants of four triangles at once
+ *    (hgl_blinn_quad) against hgl_setup_box one by one, bit for bit.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -893,7 +893,7 @@ static void test_blinn_quad_matches(void **state)
     (void)state;
     static const char *const impls[3] = {"c", "sse2", "avx2"};
     struct rt_rng rng = {0x5e7000b};
-    int ran[3] = {0}, decided = 0, drawn = 0, undecided = 0, refused = 0, checked = 0;
+    int ran[3] = {0}, decided = 0, drawn = 0, edges = 0, undecided = 0, refused = 0, checked = 0;
     for (int im = 0; im < 3; im++) {
         if (!hgl_kernels_force(impls[im]))
             continue;
@@ -923,11 +923,20 @@ static void test_blinn_quad_matches(void **state)
                                 same_w ? w : pow(10.0, rt_range(&rng, -3, 3)), &v[k][i]);
                     tri[k][i] = &v[k][i];
                 }
+                if (rt_int(&rng, 0, 11) == 0) {
+                    /* a determinant of doubtful sign: the third vertex the
+                     * first again, or on the line of the first two */
+                    v[k][2] = v[k][0];
+                    if (rt_int(&rng, 0, 1))
+                        for (int c = 0; c < 4; c++)
+                            v[k][2].clip[c] = 2.0f * v[k][1].clip[c] - v[k][0].clip[c];
+                }
             }
             struct hgl_box_quad q;
             memset(&q, 0xa5, sizeof q);
             hgl_blinn_quad(&st, tri, n, &q);
-            assert_true((q.drawn & ~q.decided) == 0u && (q.decided >> n) == 0u);
+            assert_true((q.drawn & ~q.decided) == 0u && (q.edges & ~q.drawn) == 0u &&
+                        (q.decided >> n) == 0u);
             if (im < 2)
                 assert_int_equal(q.decided, 0u); /* (the quad path is AVX2's) */
             for (int k = 0; k < n; k++) {
@@ -939,6 +948,7 @@ static void test_blinn_quad_matches(void **state)
                 if (q.decided >> k & 1u) {
                     decided++;
                     drawn += (int)(q.drawn >> k & 1u);
+                    edges += (int)(q.edges >> k & 1u);
                     g_ok = (q.drawn >> k & 1u) && hgl_setup_box_quad(&st, &q, k, &got);
                 } else {
                     undecided++;
@@ -959,12 +969,13 @@ static void test_blinn_quad_matches(void **state)
     }
     if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
-    print_message("quad boxes: %d triangles (%d decided, %d of them drawn; %d left to "
-                  "hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
-                  checked, decided, drawn, undecided, refused, ran[0], ran[1], ran[2]);
+    print_message("quad boxes: %d triangles (%d decided, %d of them drawn, %d with their "
+                  "edges; %d left to hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
+                  checked, decided, drawn, edges, undecided, refused, ran[0], ran[1], ran[2]);
     assert_int_equal(ran[0], 1);
     if (ran[2]) { /* each outcome reached */
         assert_true(decided > 3000 && drawn > 1000 && decided - drawn > 1000);
+        assert_true(edges > 1000 && drawn - edges > 20); /* (the exact sign's) */
         assert_true(undecided > 3000 && refused > decided - drawn);
     }
 }
