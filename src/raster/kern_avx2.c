@@ -427,6 +427,105 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
     }
 }
 
+/* GL_LINEAR in one level for the lanes of mask few: lane j's filtered
+ * texel, its four channels a vector, in out[j].  The coordinates, texel
+ * addresses and weights eight lanes at once as ftex_sample_avx2 has them,
+ * then each pixel's four texels and their weighted sum channel by channel
+ * in the same order, ((w00 t00 + w10 t10) + w01 t01) + w11 t11. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_lin_pixels(const struct hgl_teximage *im, __m256 s, __m256 t, unsigned few, __m128 out[8])
+{
+    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
+    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
+    const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
+    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
+    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
+    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
+    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
+    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
+    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
+    const __m256i y0 = _mm256_sll_epi32(_mm256_and_si256(j0, mh), shift);
+    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
+    const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
+    int ix[4][8];
+    float w[4][8];
+    _mm256_storeu_si256((__m256i *)(void *)ix[0], _mm256_add_epi32(y0, x0));
+    _mm256_storeu_si256((__m256i *)(void *)ix[1], _mm256_add_epi32(y0, x1));
+    _mm256_storeu_si256((__m256i *)(void *)ix[2], _mm256_add_epi32(y1, x0));
+    _mm256_storeu_si256((__m256i *)(void *)ix[3], _mm256_add_epi32(y1, x1));
+    _mm256_storeu_ps(w[0], _mm256_mul_ps(nal, nbe));
+    _mm256_storeu_ps(w[1], _mm256_mul_ps(al, nbe));
+    _mm256_storeu_ps(w[2], _mm256_mul_ps(nal, be));
+    _mm256_storeu_ps(w[3], _mm256_mul_ps(al, be));
+    const int *tx = (const int *)(const void *)im->texels;
+    for (unsigned q = few; q; q &= q - 1) {
+        const int j = __builtin_ctz(q);
+        __m128 sum = _mm_setzero_ps();
+        for (int k = 0; k < 4; k++) {
+            const __m128 tk = _mm_cvtepi32_ps(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(tx[ix[k][j]])));
+            const __m128 wt = _mm_mul_ps(_mm_set1_ps(w[k][j]), tk);
+            sum = k ? _mm_add_ps(sum, wt) : wt;
+        }
+        out[j] = sum;
+    }
+}
+
+/* The rest of ftex_avx2's vector for the lanes of mask few (at most two)
+ * under GL_LINEAR within the levels, pixel by pixel, each pixel's four
+ * channels a vector: the same operations per channel as the eight-lane
+ * code, from its coordinates ss, tt, its fractions fv between the levels
+ * and its steps fi. */
+AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
+                             struct hgl_ftex_levels L, __m256 ss, __m256 tt, __m256 fv, __m256 fi,
+                             unsigned few, uint8_t *rgba)
+{
+    const struct hgl_sampler *sm = f->sm;
+    const __m256 one = _mm256_set1_ps(1.0f);
+    __m128 A[8], B[8];
+    ftex_lin_pixels(&sm->level[L.la], ss, tt, few, A);
+    float fr[8], nf[8], l1[8], l2[8];
+    if (L.la != L.lb) {
+        ftex_lin_pixels(&sm->level[L.lb], ss, tt, few, B);
+        _mm256_storeu_ps(fr, fv);
+        _mm256_storeu_ps(nf, _mm256_sub_ps(one, fv));
+    }
+    if (f->smooth) { /* hgl_ftex_finish's l1 and l2, as ftex_avx2 has them */
+        const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c->e[1]), _mm256_mul_ps(_mm256_set1_ps(c->a[1]), fi));
+        const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c->e[2]), _mm256_mul_ps(_mm256_set1_ps(c->a[2]), fi));
+        __m256 v1 = E1, v2 = E2;
+        if (!c->affine) {
+            const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c->e[0]), _mm256_mul_ps(_mm256_set1_ps(c->a[0]), fi));
+            const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
+            v1 = _mm256_mul_ps(E1, inv);
+            v2 = _mm256_mul_ps(E2, inv);
+        }
+        _mm256_storeu_ps(l1, v1);
+        _mm256_storeu_ps(l2, v2);
+    }
+    const __m128 c0 = _mm_loadu_ps(f->c0), d1 = _mm_loadu_ps(f->d1), d2 = _mm_loadu_ps(f->d2);
+    for (unsigned q = few; q; q &= q - 1) {
+        const int j = __builtin_ctz(q);
+        __m128 y = A[j];
+        if (L.la != L.lb)
+            y = _mm_add_ps(_mm_mul_ps(_mm_set1_ps(nf[j]), y), _mm_mul_ps(_mm_set1_ps(fr[j]), B[j]));
+        if (!f->replace) {
+            __m128 cf = c0;
+            if (f->smooth)
+                cf = _mm_add_ps(_mm_add_ps(cf, _mm_mul_ps(_mm_set1_ps(l1[j]), d1)),
+                                _mm_mul_ps(_mm_set1_ps(l2[j]), d2));
+            y = _mm_mul_ps(cf, y);
+        }
+        y = _mm_add_ps(y, _mm_set1_ps(0.5f));
+        y = _mm_max_ps(y, _mm_setzero_ps());
+        y = _mm_min_ps(y, _mm_set1_ps(255.0f));
+        const __m128i v = _mm_cvttps_epi32(y);
+        const int px = _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(v, v), v));
+        memcpy(rgba + 4 * j, &px, 4);
+    }
+}
+
 /* hgl_to_float of four doubles: beyond the float range the infinity of
  * its sign (where the conversion itself would round to FLT_MAX), NaN as
  * NaN, the rest rounded to nearest as the conversion of one double is. */
@@ -557,6 +656,10 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         __m256 T[4];
         /* (the lanes to fetch one by one: at most two) */
         const unsigned few = __builtin_popcount((unsigned)am) <= 2 ? (unsigned)am : 0u;
+        if (few && L.lin) {
+            ftex_sparse(f, &c, L, ss, tt, fv, fi, few, rgba + 4 * i);
+            continue;
+        }
         ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, am == 0xff, few, T);
         if (L.la != L.lb) {
             const __m256 nf = _mm256_sub_ps(one, fv);
