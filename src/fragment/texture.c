@@ -11,6 +11,7 @@
  */
 #include "texture.h"
 
+#include "math/convert.h"
 #include "raster/kernels.h"
 
 #include <math.h>
@@ -86,16 +87,6 @@ static int wrap_index(enum hgl_wrap w, int i, int size)
     }
 }
 
-/* floor() of a finite or non-finite double as an int in a safe range. */
-static int ifloor(double v)
-{
-    if (!(v > -1e9))
-        return -1000000000;
-    if (v > 1e9)
-        return 1000000000;
-    return (int)floor(v);
-}
-
 /* A level the kernels' filters take (raster/kernels.h): 2D, no border,
  * sides powers of two, GL_REPEAT on both axes. */
 static bool pot_repeat(const struct hgl_sampler *sm, const struct hgl_teximage *im)
@@ -117,14 +108,14 @@ static void sample_level(const struct hgl_sampler *sm, int level, bool linear, d
     double u = wrap_coord(sm->wrap_s, s, w) * w;
     double v = sm->dims == 1 ? 0.5 : wrap_coord(sm->wrap_t, t, h) * h;
     if (!linear) {
-        int i = ifloor(u), j = ifloor(v);
+        int i = hgl_ifloor(u), j = hgl_ifloor(v);
         i = i >= w ? w - 1 : (i < 0 ? 0 : i);
         j = j >= h ? h - 1 : (j < 0 ? 0 : j);
         fetch(sm, im, i, j, out);
         return;
     }
     double a = u - 0.5, b = v - 0.5;
-    int i0 = ifloor(a), j0 = ifloor(b);
+    int i0 = hgl_ifloor(a), j0 = hgl_ifloor(b);
     double al = a - floor(a), be = b - floor(b);
     int i1 = wrap_index(sm->wrap_s, i0 + 1, w);
     i0 = wrap_index(sm->wrap_s, i0, w);

@@ -27,6 +27,17 @@ static inline float hgl_to_float(double d)
     return (float)d;
 }
 
+/* floor() of a double as an int in a safe range: -1e9 below it and for
+ * NaN, 1e9 above it (the texture filters' texel indices). */
+static inline int hgl_ifloor(double v)
+{
+    if (!(v > -1e9))
+        return -1000000000;
+    if (v > 1e9)
+        return 1000000000;
+    return (int)floor(v);
+}
+
 /* double to the nearest GLint-sized integer, saturating; NaN gives 0. */
 static inline int hgl_round_to_int(double d)
 {

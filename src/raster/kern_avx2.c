@@ -226,7 +226,7 @@ AVX2 static inline __m256d bilinear_sum(const struct hgl_teximage *im, int i, in
 }
 
 /* The coordinates of both levels at once, lanes (s, t) of a and of b: false
- * when some lane is outside the range where hgl_ref_ifloor is floor. */
+ * when some lane is outside the range where hgl_ifloor is floor. */
 AVX2 static inline bool pair_coords(const struct hgl_teximage *a, const struct hgl_teximage *b,
                                     double s, double t, int idx[4], double fr[4])
 {

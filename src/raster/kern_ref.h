@@ -14,6 +14,7 @@
 
 #include "fb/framebuffer.h"
 #include "fragment/texture.h"
+#include "math/convert.h"
 
 static inline uint8_t hgl_ref_cov(const struct hgl_cov_args *c, int x)
 {
@@ -93,16 +94,6 @@ static inline void hgl_ref_color(const struct hgl_color_args *c, int x, uint8_t 
 static const double hgl_ref_unorm8_to_double[256] = {HGL_U64(0), HGL_U64(64), HGL_U64(128),
                                                      HGL_U64(192)};
 
-/* floor() of a double as an int in a safe range (NaN: the low end). */
-static inline int hgl_ref_ifloor(double v)
-{
-    if (!(v > -1e9))
-        return -1000000000;
-    if (v > 1e9)
-        return 1000000000;
-    return (int)floor(v);
-}
-
 /* GL_LINEAR at (s, t) in a 2D level without a border whose sides are powers
  * of two, GL_REPEAT on both axes (spec 3.8.8): u = frac(s) w, the four
  * texels around (u - 1/2, v - 1/2), wrapped by a mask (for a power of two,
@@ -115,7 +106,7 @@ static inline void hgl_ref_bilinear(const struct hgl_teximage *im, double s, dou
     const double u = (s - floor(s)) * w, v = (t - floor(t)) * h;
     const uint8_t *tx = im->texels;
     const double a = u - 0.5, b = v - 0.5;
-    const int i0 = hgl_ref_ifloor(a), j0 = hgl_ref_ifloor(b);
+    const int i0 = hgl_ifloor(a), j0 = hgl_ifloor(b);
     const double al = a - floor(a), be = b - floor(b);
     const unsigned mw = (unsigned)w - 1u, mh = (unsigned)h - 1u;
     const size_t x0 = (unsigned)i0 & mw, x1 = ((unsigned)i0 + 1u) & mw;
