@@ -322,9 +322,9 @@ AVX2 static inline int extreme8(__m256i v, bool max)
  * texture: from two loads of nine texels per row and a permutation each.
  * Else gathered (and at once for a vector not full: a short span, where
  * the test would cost more than it saves). */
-AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, unsigned few,
-                                     __m256i i0, __m256i j0, __m256i mw, __m256i mh,
-                                     __m128i shift, __m256i g[4])
+AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, __m256i i0,
+                                     __m256i j0, __m256i mw, __m256i mh, __m128i shift,
+                                     __m256i g[4])
 {
     const int *tx = (const int *)(const void *)im->texels;
     const __m256i jm = _mm256_and_si256(j0, mh);
@@ -348,24 +348,6 @@ AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, u
     const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
     const __m256i y0 = _mm256_sll_epi32(jm, shift);
     const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
-    /* (a few lanes, few: one by one, as a gather costs as much for a lane
-     * as for eight on some CPUs, and takes longer than a few loads) */
-    if (few) {
-        int ix[4][8];
-        _mm256_storeu_si256((__m256i *)(void *)ix[0], _mm256_add_epi32(y0, x0));
-        _mm256_storeu_si256((__m256i *)(void *)ix[1], _mm256_add_epi32(y0, x1));
-        _mm256_storeu_si256((__m256i *)(void *)ix[2], _mm256_add_epi32(y1, x0));
-        _mm256_storeu_si256((__m256i *)(void *)ix[3], _mm256_add_epi32(y1, x1));
-        for (int k = 0; k < 4; k++)
-            g[k] = _mm256_setzero_si256();
-        for (unsigned q = few; q; q &= q - 1) {
-            const int j = __builtin_ctz(q);
-            const __m256i lane = _mm256_cmpeq_epi32(_mm256_set1_epi32(j), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-            for (int k = 0; k < 4; k++)
-                g[k] = _mm256_blendv_epi8(g[k], _mm256_set1_epi32(tx[ix[k][j]]), lane);
-        }
-        return;
-    }
     g[0] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x0), 4);
     g[1] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x1), 4);
     g[2] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x0), 4);
@@ -373,7 +355,9 @@ AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, u
 }
 
 /* hgl_ftex_sample for eight (s, t) in one level (inline: a call would pass
- * the vectors through memory). */
+ * the vectors through memory).  few: the lanes to fetch one by one, when
+ * at most two have a pixel (GL_NEAREST only: under GL_LINEAR such a vector
+ * goes to ftex_sparse). */
 AVX2 __attribute__((always_inline)) static inline void
 ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bool full,
                  unsigned few, __m256 out[4])
@@ -389,7 +373,8 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
         const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
         const __m256i at = _mm256_add_epi32(_mm256_sll_epi32(y, shift), x);
         __m256i g;
-        if (few) { /* (as in ftex_texels4) */
+        if (few) { /* (a few lanes: one by one, as a gather costs as much for a
+                    * lane as for eight on some CPUs, and takes longer) */
             int ix[8];
             _mm256_storeu_si256((__m256i *)(void *)ix, at);
             g = _mm256_setzero_si256();
@@ -411,7 +396,7 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
     const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
     const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
     __m256i g[4];
-    ftex_texels4(im, full, few, i0, j0, mw, mh, shift, g);
+    ftex_texels4(im, full, i0, j0, mw, mh, shift, g);
     const __m256i g00 = g[0], g10 = g[1], g01 = g[2], g11 = g[3];
     const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
     const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
