@@ -314,29 +314,66 @@ AVX2 static inline int extreme8(__m256i v, bool max)
     return _mm_cvtsi128_si32(a);
 }
 
-/* The four texels of GL_LINEAR for eight pixels, as hgl_ftex_sample
- * addresses them (columns i0 and i0 + 1 of rows j0 and j0 + 1, wrapped).
+/* GL_LINEAR's lattice in a level for eight (s, t), as hgl_ftex_sample has
+ * it: the texel below (u - 1/2, v - 1/2), column i0 and row j0 (jm
+ * wrapped), and the fractions al and be. */
+struct ftex_lattice {
+    __m256i i0, j0, jm;
+    __m256 al, be;
+};
+
+AVX2 __attribute__((always_inline)) static inline void
+ftex_lattice(const struct hgl_teximage *im, __m256 s, __m256 t, struct ftex_lattice *L)
+{
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
+    const __m256 half = _mm256_set1_ps(0.5f);
+    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
+    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
+    L->i0 = _mm256_cvttps_epi32(fa);
+    L->j0 = _mm256_cvttps_epi32(fb);
+    L->jm = _mm256_and_si256(L->j0, _mm256_set1_epi32(im->height - 1));
+    L->al = _mm256_sub_ps(a, fa);
+    L->be = _mm256_sub_ps(b, fb);
+}
+
+/* The offsets in the level of the lattice's four texels: columns i0 and
+ * i0 + 1 of rows j0 and j0 + 1, wrapped (at[0] .. at[3]: 00, 10, 01, 11). */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_lattice_at(const struct hgl_teximage *im, const struct ftex_lattice *L, __m256i at[4])
+{
+    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
+    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+    const __m256i one = _mm256_set1_epi32(1);
+    const __m256i x0 = _mm256_and_si256(L->i0, mw), x1 = _mm256_and_si256(_mm256_add_epi32(L->i0, one), mw);
+    const __m256i y0 = _mm256_sll_epi32(L->jm, shift);
+    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(_mm256_add_epi32(L->j0, one), mh), shift);
+    at[0] = _mm256_add_epi32(y0, x0);
+    at[1] = _mm256_add_epi32(y0, x1);
+    at[2] = _mm256_add_epi32(y1, x0);
+    at[3] = _mm256_add_epi32(y1, x1);
+}
+
+/* The four texels of GL_LINEAR for eight pixels at the lattice L.
  * Where all eight lanes are pixels to draw (full), share one row j0 and
  * have their columns within eight texels of each other, away from the
  * level's right edge, as along a row of a magnified or nearly one-to-one
  * texture: from two loads of nine texels per row and a permutation each.
  * Else gathered (and at once for a vector not full: a short span, where
  * the test would cost more than it saves). */
-AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, __m256i i0,
-                                     __m256i j0, __m256i mw, __m256i mh, __m128i shift,
-                                     __m256i g[4])
+AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full,
+                                     const struct ftex_lattice *L, __m256i g[4])
 {
     const int *tx = (const int *)(const void *)im->texels;
-    const __m256i jm = _mm256_and_si256(j0, mh);
     if (full) {
-        const int ilo = extreme8(i0, false), imax = extreme8(i0, true);
-        const int jlo = extreme8(jm, false), jmax = extreme8(jm, true);
+        const int ilo = extreme8(L->i0, false), imax = extreme8(L->i0, true);
+        const int jlo = extreme8(L->jm, false), jmax = extreme8(L->jm, true);
         if (jlo == jmax && ilo >= 0 && imax - ilo < 8 && ilo <= im->width - 9) {
             const size_t w = (size_t)im->width;
             const int *r0 = tx + (size_t)jlo * w + (size_t)ilo;
             const int *r1 = tx + (size_t)(((unsigned)jlo + 1u) & ((unsigned)im->height - 1u)) * w +
                             (size_t)ilo;
-            const __m256i rel = _mm256_sub_epi32(i0, _mm256_set1_epi32(ilo));
+            const __m256i rel = _mm256_sub_epi32(L->i0, _mm256_set1_epi32(ilo));
             const int *rows[4] = {r0, r0 + 1, r1, r1 + 1};
             for (int k = 0; k < 4; k++)
                 g[k] = _mm256_permutevar8x32_epi32(
@@ -344,14 +381,10 @@ AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full, _
             return;
         }
     }
-    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
-    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
-    const __m256i y0 = _mm256_sll_epi32(jm, shift);
-    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
-    g[0] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x0), 4);
-    g[1] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y0, x1), 4);
-    g[2] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x0), 4);
-    g[3] = _mm256_i32gather_epi32(tx, _mm256_add_epi32(y1, x1), 4);
+    __m256i at[4];
+    ftex_lattice_at(im, L, at);
+    for (int k = 0; k < 4; k++)
+        g[k] = _mm256_i32gather_epi32(tx, at[k], 4);
 }
 
 /* hgl_ftex_sample for eight (s, t) in one level (inline: a call would pass
@@ -362,13 +395,13 @@ AVX2 __attribute__((always_inline)) static inline void
 ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bool full,
                  unsigned few, __m256 out[4])
 {
-    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
-    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
-    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
-    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
-    const int *tx = (const int *)(const void *)im->texels;
     const __m256i m8 = _mm256_set1_epi32(0xff);
     if (!lin) {
+        const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
+        const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+        const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
+        const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
+        const int *tx = (const int *)(const void *)im->texels;
         const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
         const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
         const __m256i at = _mm256_add_epi32(_mm256_sll_epi32(y, shift), x);
@@ -390,13 +423,12 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
             out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
         return;
     }
-    const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
-    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
-    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
-    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
-    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
+    const __m256 one = _mm256_set1_ps(1.0f);
+    struct ftex_lattice L;
+    ftex_lattice(im, s, t, &L);
+    const __m256 al = L.al, be = L.be;
     __m256i g[4];
-    ftex_texels4(im, full, i0, j0, mw, mh, shift, g);
+    ftex_texels4(im, full, &L, g);
     const __m256i g00 = g[0], g10 = g[1], g01 = g[2], g11 = g[3];
     const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
     const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
@@ -413,37 +445,27 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
 }
 
 /* GL_LINEAR in one level for the lanes of mask few: lane j's filtered
- * texel, its four channels a vector, in out[j].  The coordinates, texel
- * addresses and weights eight lanes at once as ftex_sample_avx2 has them,
+ * texel, its four channels a vector, in out[j].  The lattice and weights
+ * eight lanes at once as ftex_sample_avx2 has them,
  * then each pixel's four texels and their weighted sum channel by channel
  * in the same order, ((w00 t00 + w10 t10) + w01 t01) + w11 t11. */
 AVX2 __attribute__((always_inline)) static inline void
 ftex_lin_pixels(const struct hgl_teximage *im, __m256 s, __m256 t, unsigned few, __m128 out[8])
 {
-    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
-    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
-    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
-    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
-    const __m256 half = _mm256_set1_ps(0.5f), one = _mm256_set1_ps(1.0f);
-    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
-    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
-    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
-    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
-    const __m256i i1 = _mm256_add_epi32(i0, _mm256_set1_epi32(1)), j1 = _mm256_add_epi32(j0, _mm256_set1_epi32(1));
-    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(i1, mw);
-    const __m256i y0 = _mm256_sll_epi32(_mm256_and_si256(j0, mh), shift);
-    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(j1, mh), shift);
-    const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
+    struct ftex_lattice L;
+    ftex_lattice(im, s, t, &L);
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 nal = _mm256_sub_ps(one, L.al), nbe = _mm256_sub_ps(one, L.be);
+    __m256i at[4];
+    ftex_lattice_at(im, &L, at);
     int ix[4][8];
     float w[4][8];
-    _mm256_storeu_si256((__m256i *)(void *)ix[0], _mm256_add_epi32(y0, x0));
-    _mm256_storeu_si256((__m256i *)(void *)ix[1], _mm256_add_epi32(y0, x1));
-    _mm256_storeu_si256((__m256i *)(void *)ix[2], _mm256_add_epi32(y1, x0));
-    _mm256_storeu_si256((__m256i *)(void *)ix[3], _mm256_add_epi32(y1, x1));
+    for (int k = 0; k < 4; k++)
+        _mm256_storeu_si256((__m256i *)(void *)ix[k], at[k]);
     _mm256_storeu_ps(w[0], _mm256_mul_ps(nal, nbe));
-    _mm256_storeu_ps(w[1], _mm256_mul_ps(al, nbe));
-    _mm256_storeu_ps(w[2], _mm256_mul_ps(nal, be));
-    _mm256_storeu_ps(w[3], _mm256_mul_ps(al, be));
+    _mm256_storeu_ps(w[1], _mm256_mul_ps(L.al, nbe));
+    _mm256_storeu_ps(w[2], _mm256_mul_ps(nal, L.be));
+    _mm256_storeu_ps(w[3], _mm256_mul_ps(L.al, L.be));
     const int *tx = (const int *)(const void *)im->texels;
     for (unsigned q = few; q; q &= q - 1) {
         const int j = __builtin_ctz(q);
