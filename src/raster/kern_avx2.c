@@ -479,6 +479,23 @@ ftex_lin_pixels(const struct hgl_teximage *im, __m256 s, __m256 t, unsigned few,
     }
 }
 
+/* hgl_ftex_finish's l1 and l2 at steps fi of chunk c (smooth color):
+ * the edges over their sum, which is 1 throughout when c->affine. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_bary_avx2(const struct hgl_ftex_chunk *c, __m256 fi, __m256 *l1, __m256 *l2)
+{
+    const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c->e[1]), _mm256_mul_ps(_mm256_set1_ps(c->a[1]), fi));
+    const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c->e[2]), _mm256_mul_ps(_mm256_set1_ps(c->a[2]), fi));
+    *l1 = E1;
+    *l2 = E2;
+    if (!c->affine) {
+        const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c->e[0]), _mm256_mul_ps(_mm256_set1_ps(c->a[0]), fi));
+        const __m256 inv = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
+        *l1 = _mm256_mul_ps(E1, inv);
+        *l2 = _mm256_mul_ps(E2, inv);
+    }
+}
+
 /* The rest of ftex_avx2's vector for the lanes of mask few (at most two)
  * under GL_LINEAR within the levels, pixel by pixel, each pixel's four
  * channels a vector: the same operations per channel as the eight-lane
@@ -498,16 +515,9 @@ AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_fte
         _mm256_storeu_ps(fr, fv);
         _mm256_storeu_ps(nf, _mm256_sub_ps(one, fv));
     }
-    if (f->smooth) { /* hgl_ftex_finish's l1 and l2, as ftex_avx2 has them */
-        const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c->e[1]), _mm256_mul_ps(_mm256_set1_ps(c->a[1]), fi));
-        const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c->e[2]), _mm256_mul_ps(_mm256_set1_ps(c->a[2]), fi));
-        __m256 v1 = E1, v2 = E2;
-        if (!c->affine) {
-            const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c->e[0]), _mm256_mul_ps(_mm256_set1_ps(c->a[0]), fi));
-            const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
-            v1 = _mm256_mul_ps(E1, inv);
-            v2 = _mm256_mul_ps(E2, inv);
-        }
+    if (f->smooth) {
+        __m256 v1, v2;
+        ftex_bary_avx2(c, fi, &v1, &v2);
         _mm256_storeu_ps(l1, v1);
         _mm256_storeu_ps(l2, v2);
     }
@@ -527,9 +537,7 @@ AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_fte
         y = _mm_add_ps(y, _mm_set1_ps(0.5f));
         y = _mm_max_ps(y, _mm_setzero_ps());
         y = _mm_min_ps(y, _mm_set1_ps(255.0f));
-        const __m128i v = _mm_cvttps_epi32(y);
-        const int px = _mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(v, v), v));
-        memcpy(rgba + 4 * j, &px, 4);
+        store4(rgba + 4 * j, _mm_cvttps_epi32(y));
     }
 }
 
@@ -677,18 +685,8 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         }
         /* hgl_ftex_finish */
         __m256 l1 = _mm256_setzero_ps(), l2 = l1;
-        if (f->smooth) {
-            const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c.e[1]), _mm256_mul_ps(_mm256_set1_ps(c.a[1]), fi));
-            const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c.e[2]), _mm256_mul_ps(_mm256_set1_ps(c.a[2]), fi));
-            l1 = E1;
-            l2 = E2;
-            if (!c.affine) {
-                const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c.e[0]), _mm256_mul_ps(_mm256_set1_ps(c.a[0]), fi));
-                const __m256 inv = _mm256_div_ps(one, _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
-                l1 = _mm256_mul_ps(E1, inv);
-                l2 = _mm256_mul_ps(E2, inv);
-            }
-        }
+        if (f->smooth)
+            ftex_bary_avx2(&c, fi, &l1, &l2);
         __m256i ch[4];
         for (int k = 0; k < 4; k++) {
             __m256 y = T[k];
