@@ -273,6 +273,14 @@ bool hgl_setup_triangle(const struct hgl_raster_state *st, const struct hgl_rver
 
 static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup *tri);
 
+/* The facing from tri->det, which is not 0; false when culled. */
+static bool facing_kept(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
+{
+    tri->front = (tri->det > 0.0) == st->front_is_ccw;
+    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
+             ((st->cull & HGL_CULL_BACK) && !tri->front));
+}
+
 bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                    const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                    struct hgl_tri_setup *tri)
@@ -313,9 +321,7 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
             det = sign * (dbound > DBL_MIN ? dbound : DBL_MIN); /* the sign that is right */
     }
     tri->det = det;
-    tri->front = (det > 0.0) == st->front_is_ccw;
-    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
-             ((st->cull & HGL_CULL_BACK) && !tri->front));
+    return facing_kept(st, tri);
 }
 
 #if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
@@ -328,6 +334,13 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
 bool hgl_box_quad_ok(void)
 {
     return hgl_kernels() == &hgl_kernels_avx2;
+}
+
+/* pixel_span's margin 1e-12 |v| + 1e-9, lane by lane. */
+AVX2 static inline __m256d span_margin(__m256d v)
+{
+    return _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(1e-12), _mm256_andnot_pd(_mm256_set1_pd(-0.0), v)),
+                         _mm256_set1_pd(1e-9));
 }
 
 /* hgl_blinn_quad: lane k of each vector is triangle k.  fold3's finiteness
@@ -383,16 +396,12 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
                             _mm_movemask_ps(finite)) & ((1u << n) - 1u);
     if (!q->decided)
         return;
-    const __m256d sign = _mm256_set1_pd(-0.0), rel = _mm256_set1_pd(1e-12);
-    const __m256d abs_ = _mm256_set1_pd(1e-9), half = _mm256_set1_pd(0.5);
-    const __m256d lox = _mm256_ceil_pd(_mm256_sub_pd(
-        _mm256_sub_pd(mnx, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mnx)), abs_)));
-    const __m256d hix = _mm256_floor_pd(_mm256_add_pd(
-        _mm256_sub_pd(mxx, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mxx)), abs_)));
-    const __m256d loy = _mm256_ceil_pd(_mm256_sub_pd(
-        _mm256_sub_pd(mny, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mny)), abs_)));
-    const __m256d hiy = _mm256_floor_pd(_mm256_add_pd(
-        _mm256_sub_pd(mxy, half), _mm256_add_pd(_mm256_mul_pd(rel, _mm256_andnot_pd(sign, mxy)), abs_)));
+    const __m256d sign = _mm256_set1_pd(-0.0), half = _mm256_set1_pd(0.5);
+    /* pixel_span: ceil(lo - 0.5 - tl) and floor(hi - 0.5 + th) */
+    const __m256d lox = _mm256_ceil_pd(_mm256_sub_pd(_mm256_sub_pd(mnx, half), span_margin(mnx)));
+    const __m256d hix = _mm256_floor_pd(_mm256_add_pd(_mm256_sub_pd(mxx, half), span_margin(mxx)));
+    const __m256d loy = _mm256_ceil_pd(_mm256_sub_pd(_mm256_sub_pd(mny, half), span_margin(mny)));
+    const __m256d hiy = _mm256_floor_pd(_mm256_add_pd(_mm256_sub_pd(mxy, half), span_margin(mxy)));
     /* a pixel centre on both axes: x0 < x1 and y0 < y1 */
     const __m256d some = _mm256_and_pd(_mm256_cmp_pd(lox, hix, _CMP_LE_OQ),
                                        _mm256_cmp_pd(loy, hiy, _CMP_LE_OQ));
@@ -473,9 +482,7 @@ bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_
             tri->mag[i][k] = q->mag[i][k][lane];
         }
     tri->det = q->det[lane];
-    tri->front = (tri->det > 0.0) == st->front_is_ccw;
-    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
-             ((st->cull & HGL_CULL_BACK) && !tri->front));
+    return facing_kept(st, tri);
 }
 
 bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
