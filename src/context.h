@@ -339,6 +339,10 @@ void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v);
  * would. */
 void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
                     const struct hgl_light_prep *prep, struct hgl_vertex *v);
+/* hgl_light_with of v[0] .. v[3] in turn, four at once (hgl_light_vertex4):
+ * the same colors, and ls left as the four calls leave it. */
+void hgl_light_with4(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
+                     const struct hgl_light_prep *prep, struct hgl_vertex *const v[4]);
 /* The matrix that takes normals to eye space (cached in the context). */
 const double *hgl_normal_matrix(struct hgl_context *ctx);
 

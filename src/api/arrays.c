@@ -470,6 +470,9 @@ static inline void gather_element(const struct hgl_context *ctx, const struct st
 /* Fewer elements are gathered on the calling thread alone. */
 #define GATHER_PARALLEL_MIN 1024
 
+/* Elements a lone gather makes before it copies their repeats. */
+#define GATHER_WINDOW 256
+
 struct gather_job {
     struct hgl_context *ctx;
     size_t count, first;
@@ -483,7 +486,7 @@ struct gather_job {
 /* Thread index of count gathers its share of the elements into ctx->verts.
  * With the vertex cache (slot) an index's first use is made and its repeats
  * copied from it.  Alone, the thread fills in the slots as it goes and copies
- * each repeat at once; in company, the slots were all filled in beforehand
+ * the repeats of each window of GATHER_WINDOW elements after it; in company, the slots were all filled in beforehand
  * (so they are only read), the first uses are made, and after a barrier each
  * thread copies the repeats of its share, whose first uses may be anyone's. */
 static void gather_job(void *arg, int index, int count)
@@ -503,24 +506,49 @@ static void gather_job(void *arg, int index, int count)
         light = ctx->lighting;
         hgl_light_prepare(&light, &prep);
     }
-    for (size_t k = lo; k < hi; k++) {
-        size_t i = draw_element(indices, itype, first, k);
-        struct hgl_vertex *v = &ctx->verts[k];
-        if (slot) {
-            if (slot[i] == UINT32_MAX)
-                slot[i] = (uint32_t)k; /* (alone: a first use) */
-            if (slot[i] != k) {
-                if (count == 1)
-                    *v = ctx->verts[slot[i]];
-                continue;
+    /* Lit four at a time where that is faster (hgl_light_with4): the
+     * vertices made wait in group until there are four, or the window (a
+     * repeat is copied from a first use that is lit), or the share ends. */
+    const bool four = g->nm && hgl_light_vertex4_ok();
+    struct hgl_vertex *group[4];
+    int ng = 0;
+    for (size_t w0 = lo; w0 < hi; w0 += GATHER_WINDOW) {
+        const size_t w1 = hi - w0 < GATHER_WINDOW ? hi : w0 + GATHER_WINDOW;
+        for (size_t k = w0; k < w1; k++) {
+            size_t i = draw_element(indices, itype, first, k);
+            struct hgl_vertex *v = &ctx->verts[k];
+            if (slot) {
+                if (slot[i] == UINT32_MAX)
+                    slot[i] = (uint32_t)k; /* (alone: a first use) */
+                if (slot[i] != k)
+                    continue;
+            }
+            gather_element(ctx, &g->st, i, v);
+            if (four) {
+                group[ng++] = v;
+                if (ng == 4) {
+                    hgl_light_with4(ctx, &light, g->nm, &prep, group);
+                    ng = 0;
+                }
+            } else if (g->nm) {
+                hgl_light_with(ctx, &light, g->nm, &prep, v);
+            } else {
+                hgl_finish_vertex(ctx, v); /* (unlit: the color copied) */
             }
         }
-        gather_element(ctx, &g->st, i, v);
-        if (g->nm)
-            hgl_light_with(ctx, &light, g->nm, &prep, v);
-        else
-            hgl_finish_vertex(ctx, v); /* (unlit: the color copied) */
+        if (!slot || count > 1)
+            continue;
+        for (int q = 0; q < ng; q++)
+            hgl_light_with(ctx, &light, g->nm, &prep, group[q]);
+        ng = 0;
+        for (size_t k = w0; k < w1; k++) {
+            const size_t i = draw_element(indices, itype, first, k);
+            if (slot[i] != k)
+                ctx->verts[k] = ctx->verts[slot[i]];
+        }
     }
+    for (int q = 0; q < ng; q++)
+        hgl_light_with(ctx, &light, g->nm, &prep, group[q]);
     if (!slot || count == 1)
         return;
     hgl_pool_barrier(ctx->pool);

@@ -444,14 +444,11 @@ void hgl_light_emitted(struct hgl_context *ctx, struct hgl_vertex *v)
     hgl_light_with(ctx, &ctx->lighting, hgl_normal_matrix(ctx), &prep, v);
 }
 
-void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
-                    const struct hgl_light_prep *prep, struct hgl_vertex *v)
+/* The eye position and the eye-space normal hgl_light_with lights v with. */
+static void light_inputs(const struct hgl_context *ctx, const double *nm,
+                         const struct hgl_vertex *v, double eye[4], double n[3])
 {
-    if (ctx->color_material)
-        track_into(ctx, ls, v->color);
-    double eye[4];
     hgl_mat_transform(modelview(ctx), v->obj, eye);
-    double n[3];
     for (int k = 0; k < 3; k++)
         n[k] = v->normal[0] * nm[0 * 3 + k] + v->normal[1] * nm[1 * 3 + k] + v->normal[2] * nm[2 * 3 + k];
     if (ctx->rescale_normal && !ctx->normalize) {
@@ -468,9 +465,50 @@ void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, cons
             for (int k = 0; k < 3; k++)
                 n[k] /= l;
     }
+}
+
+void hgl_light_with(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
+                    const struct hgl_light_prep *prep, struct hgl_vertex *v)
+{
+    if (ctx->color_material)
+        track_into(ctx, ls, v->color);
+    double eye[4], n[3];
+    light_inputs(ctx, nm, v, eye, n);
     hgl_light_vertex_prep(ls, prep, 0, eye, n, v->color);
     if (ls->two_side)
         hgl_light_vertex_prep(ls, prep, 1, eye, n, v->back_color);
     else
         memcpy(v->back_color, v->color, sizeof v->back_color);
+}
+
+void hgl_light_with4(const struct hgl_context *ctx, struct hgl_lighting *ls, const double *nm,
+                     const struct hgl_light_prep *prep, struct hgl_vertex *const v[4])
+{
+    /* (with a color material, each vertex's materials as tracking its color
+     * in turn leaves them: a copy per vertex) */
+    struct hgl_material mat[4][2];
+    const struct hgl_material *front[4], *back[4];
+    double eye[4][4], n[4][3];
+    for (int j = 0; j < 4; j++) {
+        if (ctx->color_material) {
+            track_into(ctx, ls, v[j]->color);
+            mat[j][0] = ls->material[0];
+            if (ls->two_side)
+                mat[j][1] = ls->material[1];
+            front[j] = &mat[j][0];
+            back[j] = &mat[j][1];
+        } else {
+            front[j] = &ls->material[0];
+            back[j] = &ls->material[1];
+        }
+        light_inputs(ctx, nm, v[j], eye[j], n[j]);
+    }
+    float out[4][4];
+    hgl_light_vertex4(ls, prep, 0, front, eye, n, out);
+    for (int j = 0; j < 4; j++)
+        memcpy(v[j]->color, out[j], sizeof out[j]);
+    if (ls->two_side) /* (else the back colors are the front ones, still in out) */
+        hgl_light_vertex4(ls, prep, 1, back, eye, n, out);
+    for (int j = 0; j < 4; j++)
+        memcpy(v[j]->back_color, out[j], sizeof out[j]);
 }

@@ -75,10 +75,11 @@ void hgl_light_vertex(const struct hgl_lighting *l, int face, const double eye[4
     hgl_light_vertex_prep(l, &p, face, eye, normal, out);
 }
 
-void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
-                           const double eye[4], const double normal[3], float out[4])
+/* hgl_light_vertex_prep with face's material m, before the clamping: c. */
+static void light_sum(const struct hgl_lighting *l, const struct hgl_light_prep *p,
+                      const struct hgl_material *m, int face, const double eye[4],
+                      const double normal[3], double c[3])
 {
-    const struct hgl_material *m = &l->material[face];
     double n[3] = {normal[0], normal[1], normal[2]};
     if (face)
         for (int k = 0; k < 3; k++)
@@ -94,7 +95,6 @@ void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_
         normalize3(ve);
     }
 
-    double c[3];
     for (int k = 0; k < 3; k++)
         c[k] = m->emission[k] + m->ambient[k] * l->model_ambient[k];
 
@@ -146,7 +146,242 @@ void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_
             c[k] += f * (m->ambient[k] * li->ambient[k] + diff * m->diffuse[k] * li->diffuse[k] +
                          spec * m->specular[k] * li->specular[k]);
     }
+}
+
+static void light_one(const struct hgl_lighting *l, const struct hgl_light_prep *p,
+                      const struct hgl_material *m, int face, const double eye[4],
+                      const double normal[3], float out[4])
+{
+    double c[3];
+    light_sum(l, p, m, face, eye, normal, c);
     for (int k = 0; k < 3; k++)
         out[k] = clamp01(c[k]);
     out[3] = clamp01(m->diffuse[3]);
+}
+
+void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                           const double eye[4], const double normal[3], float out[4])
+{
+    light_one(l, p, &l->material[face], face, eye, normal, out);
+}
+
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#define HGL_LIGHT_AVX2 1
+#include <immintrin.h>
+
+#include "raster/kernels.h"
+
+#define AVX2 __attribute__((target("avx2")))
+
+/* Four vertices in the four lanes of each vector: every operation of
+ * light_one in the same order, lane by lane, its branches as masks (a
+ * lane's value is the one its own branch would compute); pow lane by lane,
+ * the C library's, as light_one calls it. */
+AVX2 static inline __m256d dot3v(const __m256d a[3], const __m256d b[3])
+{
+    return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a[0], b[0]), _mm256_mul_pd(a[1], b[1])),
+                         _mm256_mul_pd(a[2], b[2]));
+}
+
+/* normalize3: divided by the length where it is > 0 */
+AVX2 static inline void normalize3v(__m256d v[3])
+{
+    const __m256d l = _mm256_sqrt_pd(dot3v(v, v));
+    const __m256d pos = _mm256_cmp_pd(l, _mm256_setzero_pd(), _CMP_GT_OQ);
+    for (int k = 0; k < 3; k++)
+        v[k] = _mm256_blendv_pd(v[k], _mm256_div_pd(v[k], l), pos);
+}
+
+/* The lanes of x, and of a field of four materials. */
+#define LANES(a0, a1, a2, a3) _mm256_setr_pd(a0, a1, a2, a3)
+#define MAT4(f) LANES(m[0]->f, m[1]->f, m[2]->f, m[3]->f)
+
+/* pow(x_j, y_j) in the lanes of mask (the others 0), or 1 where y_j is 0
+ * and ones_at_zero. */
+AVX2 static __m256d pow_lanes(__m256d x, const double y[4], int mask, bool ones_at_zero)
+{
+    double a[4], r[4] = {0.0, 0.0, 0.0, 0.0};
+    _mm256_storeu_pd(a, x);
+    for (int j = 0; j < 4; j++)
+        if (mask >> j & 1)
+            r[j] = ones_at_zero && y[j] == 0.0 ? 1.0 : pow(a[j], y[j]);
+    return _mm256_loadu_pd(r);
+}
+
+AVX2 static void light4_sum_avx2(const struct hgl_lighting *l, const struct hgl_light_prep *p,
+                                 int face, const struct hgl_material *const m[4],
+                                 const double eye[4][4], const double nrm[4][3], __m256d c[3])
+{
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    const __m256d sign = _mm256_set1_pd(-0.0);
+    __m256d n[3], v[3], ve[3];
+    for (int k = 0; k < 3; k++) {
+        n[k] = LANES(nrm[0][k], nrm[1][k], nrm[2][k], nrm[3][k]);
+        if (face)
+            n[k] = _mm256_xor_pd(n[k], sign);
+        v[k] = LANES(eye[0][k], eye[1][k], eye[2][k], eye[3][k]);
+    }
+    const __m256d ew = LANES(eye[0][3], eye[1][3], eye[2][3], eye[3][3]);
+    const __m256d homog = _mm256_and_pd(_mm256_cmp_pd(ew, zero, _CMP_NEQ_UQ),
+                                        _mm256_cmp_pd(ew, one, _CMP_NEQ_UQ));
+    for (int k = 0; k < 3; k++)
+        v[k] = _mm256_blendv_pd(v[k], _mm256_div_pd(v[k], ew), homog);
+    ve[0] = ve[1] = zero;
+    ve[2] = one;
+    if (l->local_viewer) {
+        for (int k = 0; k < 3; k++)
+            ve[k] = _mm256_xor_pd(v[k], sign);
+        normalize3v(ve);
+    }
+    __m256d am[3], df[3], sp[3];
+    for (int k = 0; k < 3; k++) {
+        am[k] = MAT4(ambient[k]);
+        df[k] = MAT4(diffuse[k]);
+        sp[k] = MAT4(specular[k]);
+        c[k] = _mm256_add_pd(MAT4(emission[k]),
+                             _mm256_mul_pd(am[k], _mm256_set1_pd(l->model_ambient[k])));
+    }
+    const double shin[4] = {m[0]->shininess, m[1]->shininess, m[2]->shininess, m[3]->shininess};
+
+    for (int j = 0; j < p->n; j++) {
+        const struct hgl_light *li = p->light[j];
+        __m256d vp[3], att = one;
+        const bool positional = li->position[3] != 0.0;
+        if (positional) {
+            for (int k = 0; k < 3; k++)
+                vp[k] = _mm256_sub_pd(_mm256_set1_pd(p->p[j][k]), v[k]);
+            const __m256d d = _mm256_sqrt_pd(dot3v(vp, vp));
+            const __m256d den = _mm256_add_pd(
+                _mm256_add_pd(_mm256_set1_pd(li->constant_attenuation),
+                              _mm256_mul_pd(_mm256_set1_pd(li->linear_attenuation), d)),
+                _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(li->quadratic_attenuation), d), d));
+            att = _mm256_and_pd(_mm256_cmp_pd(den, zero, _CMP_NEQ_UQ), _mm256_div_pd(one, den));
+            normalize3v(vp);
+        } else {
+            for (int k = 0; k < 3; k++)
+                vp[k] = _mm256_set1_pd(p->p[j][k]);
+        }
+        __m256d spot = one;
+        if (li->spot_cutoff != 180.0) {
+            const __m256d sd[3] = {_mm256_set1_pd(p->sd[j][0]), _mm256_set1_pd(p->sd[j][1]),
+                                   _mm256_set1_pd(p->sd[j][2])};
+            const __m256d cosang = _mm256_xor_pd(dot3v(vp, sd), sign);
+            const int in = _mm256_movemask_pd(
+                _mm256_cmp_pd(cosang, _mm256_set1_pd(p->cutoff[j]), _CMP_GE_OQ));
+            const __m256d base =
+                _mm256_and_pd(_mm256_cmp_pd(cosang, zero, _CMP_GT_OQ), cosang);
+            const double e[4] = {li->spot_exponent, li->spot_exponent, li->spot_exponent,
+                                 li->spot_exponent};
+            spot = pow_lanes(base, e, in, false);
+        }
+        const __m256d f = _mm256_mul_pd(att, spot);
+        /* (f == 0: the light adds nothing there) */
+        const __m256d lit = _mm256_cmp_pd(f, zero, _CMP_NEQ_UQ);
+        const int lanes = _mm256_movemask_pd(lit);
+        if (!lanes)
+            continue;
+        const __m256d ndotvp = dot3v(n, vp);
+        const __m256d front = _mm256_cmp_pd(ndotvp, zero, _CMP_GT_OQ);
+        const __m256d diff = _mm256_and_pd(front, ndotvp);
+        __m256d spec = zero;
+        const int fr = _mm256_movemask_pd(front) & lanes;
+        if (fr) {
+            __m256d h[3];
+            if (positional || l->local_viewer) {
+                for (int k = 0; k < 3; k++)
+                    h[k] = _mm256_add_pd(vp[k], ve[k]);
+                normalize3v(h);
+            } else {
+                for (int k = 0; k < 3; k++)
+                    h[k] = _mm256_set1_pd(p->h[j][k]);
+            }
+            const __m256d nh = dot3v(n, h);
+            const int hi = _mm256_movemask_pd(_mm256_cmp_pd(nh, zero, _CMP_GT_OQ)) & fr;
+            if (hi)
+                spec = pow_lanes(nh, shin, hi, true);
+        }
+        for (int k = 0; k < 3; k++) {
+            const __m256d t = _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(am[k], _mm256_set1_pd(li->ambient[k])),
+                              _mm256_mul_pd(_mm256_mul_pd(diff, df[k]),
+                                            _mm256_set1_pd(li->diffuse[k]))),
+                _mm256_mul_pd(_mm256_mul_pd(spec, sp[k]), _mm256_set1_pd(li->specular[k])));
+            c[k] = _mm256_blendv_pd(c[k], _mm256_add_pd(c[k], _mm256_mul_pd(f, t)), lit);
+        }
+    }
+}
+
+AVX2 static void light4_avx2(const struct hgl_lighting *l, const struct hgl_light_prep *p,
+                             int face, const struct hgl_material *const m[4],
+                             const double eye[4][4], const double nrm[4][3], float out[4][4])
+{
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
+    __m256d c[3];
+    light4_sum_avx2(l, p, face, m, eye, nrm, c);
+    /* clamp01: (float) c inside (0, 1), else 0 or 1 */
+    float o[3][4];
+    for (int k = 0; k < 3; k++) {
+        __m256d x = _mm256_blendv_pd(one, c[k], _mm256_cmp_pd(c[k], one, _CMP_LT_OQ));
+        x = _mm256_and_pd(_mm256_cmp_pd(c[k], zero, _CMP_GT_OQ), x);
+        _mm_storeu_ps(o[k], _mm256_cvtpd_ps(x));
+    }
+    for (int j = 0; j < 4; j++) {
+        for (int k = 0; k < 3; k++)
+            out[j][k] = o[k][j];
+        out[j][3] = clamp01(m[j]->diffuse[3]);
+    }
+}
+
+AVX2 static void light4_sums_avx2(const struct hgl_lighting *l, const struct hgl_light_prep *p,
+                                  int face, const struct hgl_material *const m[4],
+                                  const double eye[4][4], const double nrm[4][3],
+                                  double out[4][3])
+{
+    __m256d c[3];
+    light4_sum_avx2(l, p, face, m, eye, nrm, c);
+    double d[3][4];
+    for (int k = 0; k < 3; k++)
+        _mm256_storeu_pd(d[k], c[k]);
+    for (int j = 0; j < 4; j++)
+        for (int k = 0; k < 3; k++)
+            out[j][k] = d[k][j];
+}
+#endif
+
+bool hgl_light_vertex4_ok(void)
+{
+#if defined(HGL_LIGHT_AVX2)
+    return hgl_kernels() == &hgl_kernels_avx2;
+#else
+    return false;
+#endif
+}
+
+void hgl_light_vertex4(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                       const struct hgl_material *const m[4], const double eye[4][4],
+                       const double n[4][3], float out[4][4])
+{
+#if defined(HGL_LIGHT_AVX2)
+    if (hgl_kernels() == &hgl_kernels_avx2) {
+        light4_avx2(l, p, face, m, eye, n, out);
+        return;
+    }
+#endif
+    for (int j = 0; j < 4; j++)
+        light_one(l, p, m[j], face, eye[j], n[j], out[j]);
+}
+
+void hgl_light_sums(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                    const struct hgl_material *const m[4], const double eye[4][4],
+                    const double n[4][3], bool four, double out[4][3])
+{
+#if defined(HGL_LIGHT_AVX2)
+    if (four && hgl_kernels() == &hgl_kernels_avx2) {
+        light4_sums_avx2(l, p, face, m, eye, n, out);
+        return;
+    }
+#endif
+    (void)four;
+    for (int j = 0; j < 4; j++)
+        light_sum(l, p, m[j], face, eye[j], n[j], out[j]);
 }

@@ -58,4 +58,18 @@ void hgl_light_prepare(const struct hgl_lighting *l, struct hgl_light_prep *p);
 void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
                            const double eye[4], const double n[3], float out[4]);
 
+/* Four vertices at once, lane j lit with material m[j] (face's): what
+ * hgl_light_vertex_prep gives for each, bit for bit (with AVX2 in one
+ * pass, else one by one).  hgl_light_vertex4_ok: whether that pass runs
+ * (else there is nothing to gain from grouping vertices). */
+void hgl_light_vertex4(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                       const struct hgl_material *const m[4], const double eye[4][4],
+                       const double n[4][3], float out[4][4]);
+bool hgl_light_vertex4_ok(void);
+/* For the tests: the colors of the four before they are clamped, from
+ * hgl_light_vertex4's pass (four) or from hgl_light_vertex_prep's code. */
+void hgl_light_sums(const struct hgl_lighting *l, const struct hgl_light_prep *p, int face,
+                    const struct hgl_material *const m[4], const double eye[4][4],
+                    const double n[4][3], bool four, double out[4][3]);
+
 #endif

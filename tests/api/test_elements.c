@@ -3,8 +3,8 @@
  * one by one with glArrayElement draw (spec 2.8 defines it so), whatever
  * hgl does to compute a repeated vertex once: a lit, color-material,
  * textured grid mesh whose vertices are each named by up to six triangles,
- * drawn both ways in two contexts; images byte-identical, and the material
- * and current state left alike.
+ * drawn both ways in two contexts (the elements with 1, 2 and 3 threads);
+ * images byte-identical, and the material and current state left alike.
  */
 #include "../pixels/pix_util.h"
 
@@ -43,8 +43,10 @@ static void make_mesh(void)
         }
 }
 
-static unsigned char *draw(bool elements, GLfloat material[4], GLfloat color[4])
+static unsigned char *draw(bool elements, const char *threads, GLenum mode, GLfloat material[4],
+                           GLfloat color[4])
 {
+    setenv("HGL_NUM_THREADS", threads, 1);
     struct pctx *p = pctx_new(S, S, 24, 0);
     glMatrixMode(GL_PROJECTION);
     glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0);
@@ -73,6 +75,7 @@ static unsigned char *draw(bool elements, GLfloat material[4], GLfloat color[4])
     glNormalPointer(GL_FLOAT, 0, nrm);
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
     glTexCoordPointer(2, GL_FLOAT, 0, tex);
+    glPolygonMode(GL_FRONT_AND_BACK, mode);
     const int n = (int)(sizeof idx / sizeof idx[0]);
     if (elements) {
         glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, idx);
@@ -87,6 +90,7 @@ static unsigned char *draw(bool elements, GLfloat material[4], GLfloat color[4])
     glGetFloatv(GL_CURRENT_COLOR, color);
     unsigned char *img = read_fb(S, S);
     pctx_free(p);
+    unsetenv("HGL_NUM_THREADS");
     return img;
 }
 
@@ -94,18 +98,29 @@ static void test_repeated_indices(void **state)
 {
     (void)state;
     make_mesh();
-    GLfloat ma[4], mb[4], ca[4], cb[4];
-    unsigned char *a = draw(true, ma, ca), *b = draw(false, mb, cb);
-    int lit = 0;
-    for (int i = 0; i < S * S; i++)
-        lit += a[4 * i] | a[4 * i + 1] | a[4 * i + 2] ? 1 : 0;
-    assert_true(lit > S * S / 4);
-    assert_int_equal(memcmp(a, b, S * S * 4), 0);
-    /* color material: both end at the last vertex's color */
-    for (int c = 0; c < 4; c++)
-        assert_true(ma[c] == mb[c]);
-    free(a);
-    free(b);
+    /* Filled, each vertex is made once and drawn through the post-transform
+     * cache; as outlines, made once and copied for its repeats.  The
+     * elements are gathered and lit by one thread, or shared out. */
+    static const GLenum modes[] = {GL_FILL, GL_LINE};
+    static const char *const threads[] = {"1", "2", "3"};
+    for (int md = 0; md < 2; md++) {
+        GLfloat mb[4], cb[4];
+        unsigned char *b = draw(false, "1", modes[md], mb, cb);
+        for (int t = 0; t < 3; t++) {
+            GLfloat ma[4], ca[4];
+            unsigned char *a = draw(true, threads[t], modes[md], ma, ca);
+            int lit = 0;
+            for (int i = 0; i < S * S; i++)
+                lit += a[4 * i] | a[4 * i + 1] | a[4 * i + 2] ? 1 : 0;
+            assert_true(lit > (md ? S * S / 8 : S * S / 4));
+            assert_int_equal(memcmp(a, b, S * S * 4), 0);
+            /* color material: both end at the last vertex's color */
+            for (int c = 0; c < 4; c++)
+                assert_true(ma[c] == mb[c]);
+            free(a);
+        }
+        free(b);
+    }
 }
 
 int main(void)

@@ -9,6 +9,9 @@
  *    normals; eye positions with w != 1; front and back face), to 1e-6,
  *    and a second vertex lit with the first one's hgl_light_prepare after
  *    its material changed (as a draw with a color material lights);
+ *  - four: hgl_light_vertex4 (four vertices at once, each with its own
+ *    material) bit for bit as hgl_light_vertex_prep lane by lane, under
+ *    each SIMD implementation, degenerate lanes included;
  *  - targeted cases whose values are worked out by hand in the test: the
  *    spot cutoff edge, shininess 0 and 128, f_i (specular although
  *    n . VP < 0), directional lights ignore attenuation, alpha is the
@@ -23,6 +26,7 @@
 #include <stdio.h>
 
 #include "lref.h"
+#include "raster/kernels.h"
 #include "vertex/light.h"
 
 #define TOL 1e-6
@@ -163,6 +167,161 @@ static void test_random(void **state)
     assert_true(interior > channels / 2);
     assert_true(reused > N / 2);
     assert_int_equal(fails, 0);
+}
+
+/* ---- four vertices at once ----------------------------------------------- */
+
+/* hgl_light_vertex4 against hgl_light_vertex_prep lane by lane, bit for bit,
+ * under each implementation the CPU has: random lights (one prepare, as a
+ * draw makes it), and per lane its own eye position, normal and material
+ * (a color material changes the materials vertex by vertex); some lanes
+ * degenerate: a zero normal, the vertex at a positional light (VP of
+ * length 0), eye w = 0 or NaN, a zero attenuation (1 / 0 is not taken),
+ * a NaN normal, a normal at right angles to the half vector under
+ * shininess 0, lights of an infinite color where they add nothing. */
+static void test_four(void **state)
+{
+    (void)state;
+    static const char *const names[] = {"c", "sse2", "avx2"};
+    int ran = 0, simd = 0;
+    for (int im = 0; im < 3; im++) {
+        if (!hgl_kernels_force(names[im]))
+            continue;
+        ran++;
+        simd += hgl_light_vertex4_ok();
+        uint64_t s = 0x5eed4ull + (uint64_t)im;
+        const int N = 20000;
+        int fails = 0, lanes = 0, interior = 0, degenerate = 0;
+        for (int c = 0; c < N; c++) {
+            struct lr_model m;
+            lr_model_defaults(&m);
+            double V[4][4], n[4][3];
+            for (int j = 0; j < 4; j++) {
+                V[j][0] = lr_uf(&s, -8, 8);
+                V[j][1] = lr_uf(&s, -8, 8);
+                V[j][2] = lr_uf(&s, -15, -0.5);
+                V[j][3] = 1.0;
+                if (lr_u(&s) < 0.25) {
+                    const double w = lr_u(&s) < 0.5 ? lr_uf(&s, 0.25, 3.0) : lr_uf(&s, -3.0, -0.25);
+                    for (int k = 0; k < 4; k++)
+                        V[j][k] *= w;
+                }
+                lr_rand_dir(&s, lr_u(&s) < 0.5 ? 1.0 : lr_uf(&s, 0.3, 2.0), n[j]);
+            }
+            const int nl = lr_rand_nlights(&s);
+            for (int i = 0; i < nl; i++)
+                lr_rand_light(&s, V[lr_int(&s, 4)], &m.light[lr_int(&s, LR_NLIGHTS)]);
+            lr_rand_color(&s, 0.0, 0.4, m.scene_amb);
+            m.local_viewer = lr_u(&s) < 0.5;
+            const int face = lr_int(&s, 2);
+            struct hgl_lighting h;
+            to_hgl(&m, &h);
+            int zero_shine = -1;
+            if (c % 8 == 7) { /* a degenerate lane */
+                degenerate++;
+                const int j = lr_int(&s, 4), kind = lr_int(&s, 7);
+                if (kind == 0) {
+                    n[j][0] = n[j][1] = n[j][2] = 0.0;
+                } else if (kind == 1) {
+                    for (int i = 0; i < HGL_MAX_LIGHTS; i++)
+                        if (h.light[i].enabled && h.light[i].position[3] != 0.0) {
+                            for (int k = 0; k < 3; k++)
+                                V[j][k] = h.light[i].position[k] / h.light[i].position[3];
+                            V[j][3] = 1.0;
+                            break;
+                        }
+                } else if (kind == 2) {
+                    V[j][3] = lr_u(&s) < 0.5 ? 0.0 : NAN;
+                } else if (kind == 3) {
+                    /* (and an infinite ambient color, which the light
+                     * must not add where f is 0: 0 inf is NaN) */
+                    for (int i = 0; i < HGL_MAX_LIGHTS; i++) {
+                        h.light[i].constant_attenuation = h.light[i].linear_attenuation =
+                            h.light[i].quadratic_attenuation = 0.0;
+                        if (h.light[i].position[3] != 0.0)
+                            h.light[i].ambient[0] = INFINITY;
+                    }
+                } else if (kind == 4) {
+                    for (int i = 0; i < HGL_MAX_LIGHTS; i++)
+                        if (h.light[i].enabled && h.light[i].position[3] == 0.0) {
+                            /* a normal exactly at right angles to the
+                             * light's half vector, shininess 0 (below) */
+                            struct hgl_light_prep q;
+                            hgl_light_prepare(&h, &q);
+                            for (int a = 0; a < q.n; a++)
+                                if (q.light[a] == &h.light[i]) {
+                                    n[j][0] = q.h[a][1];
+                                    n[j][1] = -q.h[a][0];
+                                    n[j][2] = 0.0;
+                                }
+                            m.local_viewer = 0;
+                            h.local_viewer = false;
+                            zero_shine = j;
+                            break;
+                        }
+                } else if (kind == 5) {
+                    n[j][lr_int(&s, 3)] = NAN;
+                } else {
+                    /* spotlights of an infinite ambient color: NaN or
+                     * infinite inside their cones, nothing outside */
+                    for (int i = 0; i < HGL_MAX_LIGHTS; i++)
+                        if (h.light[i].spot_cutoff != 180.0)
+                            h.light[i].ambient[1] = INFINITY;
+                }
+            }
+            struct hgl_light_prep prep;
+            hgl_light_prepare(&h, &prep);
+            struct hgl_material mat[4];
+            const struct hgl_material *mp[4];
+            for (int j = 0; j < 4; j++) {
+                struct lr_model mj = m;
+                lr_rand_material(&s, &mj.mat[face]);
+                struct hgl_lighting hj;
+                to_hgl(&mj, &hj);
+                mat[j] = hj.material[face];
+                if (j == zero_shine)
+                    mat[j].shininess = 0.0;
+                mp[j] = &mat[j];
+            }
+            /* the sums before clamping, bit for bit */
+            double sum4[4][3], sum1[4][3];
+            hgl_light_sums(&h, &prep, face, mp, (const double(*)[4])V, (const double(*)[3])n,
+                           true, sum4);
+            hgl_light_sums(&h, &prep, face, mp, (const double(*)[4])V, (const double(*)[3])n,
+                           false, sum1);
+            if (memcmp(sum4, sum1, sizeof sum4) != 0 && fails++ < 5)
+                print_error("%s case %d: the sums differ\n", names[im], c);
+            float got[4][4];
+            hgl_light_vertex4(&h, &prep, face, mp, (const double(*)[4])V, (const double(*)[3])n,
+                              got);
+            for (int j = 0; j < 4; j++) {
+                struct hgl_lighting hj = h;
+                hj.material[face] = mat[j];
+                float want[4];
+                hgl_light_vertex_prep(&hj, &prep, face, V[j], n[j], want);
+                lanes++;
+                for (int k = 0; k < 3; k++)
+                    interior += want[k] > 0.0f && want[k] < 1.0f;
+                if (memcmp(got[j], want, sizeof want) != 0 && fails++ < 5)
+                    print_error("%s case %d lane %d: (%.9g %.9g %.9g %.9g), one by one (%.9g "
+                                "%.9g %.9g %.9g)\n",
+                                names[im], c, j, got[j][0], got[j][1], got[j][2], got[j][3],
+                                want[0], want[1], want[2], want[3]);
+            }
+        }
+        printf("lighting_equation four (%s%s): %d lanes, %.1f%% of channels unclamped, %d "
+               "degenerate groups\n",
+               names[im], hgl_light_vertex4_ok() ? ", one pass" : ", one by one", lanes,
+               100.0 * interior / (3.0 * lanes), degenerate);
+        assert_true(interior > lanes * 3 / 2);
+        assert_int_equal(fails, 0);
+    }
+    assert_true(ran > 0);
+#if defined(__x86_64__)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx2"))
+        assert_true(simd > 0); /* (the pass itself ran) */
+#endif
 }
 
 /* ---- targeted cases -------------------------------------------------------- */
@@ -368,6 +527,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_random),
+        cmocka_unit_test(test_four),
         cmocka_unit_test(test_spot_edge),
         cmocka_unit_test(test_shininess),
         cmocka_unit_test(test_f_i),
