@@ -500,6 +500,8 @@ static void raster_job(void *arg, int index, int count)
     const struct draw_job *j = arg;
     struct hgl_context *ctx = j->ctx;
     (void)index;
+    struct hgl_raster_plan plan; /* (the batch's state and framebuffer) */
+    hgl_raster_plan(&plan, j->st, &ctx->fb);
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
         struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
@@ -510,8 +512,8 @@ static void raster_job(void *arg, int index, int count)
                 transform_tris(j, t0, t1, made);
             for (size_t t = t0; t < t1; t++)
                 if (prepare(j, t, t0, t1, made, &g, &p))
-                    hgl_raster_prepared(j->st, &ctx->fb, &p,
-                                        (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
+                    hgl_raster_planned(&plan, &p,
+                                       (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         }
         return;
     }
@@ -542,7 +544,7 @@ static void raster_job(void *arg, int index, int count)
             const uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
             const uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
             for (uint32_t e = start[b]; e < start[b + 1]; e++)
-                hgl_raster_prepared(j->st, &ctx->fb, &ctx->batch_prep[list[e]], r);
+                hgl_raster_planned(&plan, &ctx->batch_prep[list[e]], r);
         }
     }
 }

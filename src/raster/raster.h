@@ -48,6 +48,7 @@
 #include <stdint.h>
 
 #include "fb/framebuffer.h"
+#include "raster/kernels.h"
 
 #include "fragment/texture.h"
 
@@ -282,6 +283,34 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
  * each pixel's result is the same however the screen is shared out. */
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
                          const struct hgl_prepared *p, struct hgl_rect r);
+
+/* What hgl_raster_prepared decides from the state and the framebuffer
+ * alone, the same for every triangle of a draw: found once
+ * (hgl_raster_plan) for a run of hgl_raster_planned calls, which draw as
+ * hgl_raster_prepared does.  The state and framebuffer must not change in
+ * between (but for what drawing itself changes in the framebuffer). */
+struct hgl_raster_plan {
+    const struct hgl_raster_state *st;
+    struct hgl_framebuffer *fb;
+    const struct hgl_kernels *k;
+    unsigned variant;   /* the pixel loop's variant but for its smooth bit */
+    bool depth;         /* the depth test on, with a depth buffer */
+    bool tex, ops;      /* texturing; per-fragment operations after it */
+    bool less_equal;    /* the depth test LESS or LEQUAL */
+    bool hiz;           /* the tiles' depth bounds in use (for a part not too small) */
+    bool lower;         /* ... and lowered by a tile a triangle covers whole */
+    bool overwrite;     /* a tile covered whole takes the fragments' colors as they are */
+    bool late;          /* the alpha test after texturing */
+    bool zk;            /* the depth stage of kernels.h */
+    bool color15;       /* all four channels written */
+    bool fk;            /* the single-precision texture stage (kern_ftex.h) */
+    unsigned touch;     /* the buffers whose deferred clears a triangle resolves */
+    struct hgl_depth_args da; /* the depth stage's arguments but the triangle's */
+};
+void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *st,
+                     struct hgl_framebuffer *fb);
+void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
+                        struct hgl_rect r);
 
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the

@@ -28,6 +28,7 @@ _Static_assert(HGL_TILE_W % HGL_CHUNK == 0, "tiles cut no chunk of the pixel loo
 
 /* What the pixel loop reads: the prepared triangle and where it goes. */
 struct tri_ctx {
+    const struct hgl_raster_plan *pl;
     const struct hgl_raster_state *st;
     struct hgl_framebuffer *fb;
     const struct hgl_tri_setup *tri;
@@ -316,29 +317,22 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     const struct hgl_raster_state *st = t->st;
     struct hgl_framebuffer *fb = t->fb;
     const struct hgl_kernels *K = t->k;
-    const bool late = ops && st->alpha_test;
-    /* the depth stage: no stencil, no alpha test, depth values below 2^31 */
-    const bool zk = depth && !st->stencil_test && !late && fb->depth_max <= 0x7fffffffu;
+    const struct hgl_raster_plan *pl = t->pl;
+    const bool late = ops && pl->late;
+    /* the depth stage (hgl_raster_plan) */
+    const bool zk = depth && pl->zk;
     /* the color stage: smooth color, written as it is */
-    const bool ck = smooth && !tex && !ops && st->color_mask == 15u;
+    const bool ck = smooth && !tex && !ops && pl->color15;
     /* the near, far and user clip planes, unless the part is inside them all */
     const bool edges_in = t->edges_in;
     const bool dplanes = tri->test_depth_planes && !t->planes_in;
     const int nclip = t->planes_in ? 0 : tri->nclip;
     const bool planes = dplanes || nclip || st->polygon_stipple;
-    /* the single-precision texture stage of GL_FASTEST and GL_DONT_CARE
-     * (kern_ftex.h): the states it computes, with nothing after texturing
-     * but the write, and the depth test (if any) already done by the depth
-     * stage */
-    const struct hgl_sampler *sm = st->sampler;
-    const bool fk = tex && !ops && (!depth || zk) && st->tex_float && st->color_mask == 15u &&
-                    sm->pot_repeat &&
-                    (st->texenv == HGL_ENV_MODULATE
-                         ? sm->base == HGL_BASE_RGBA || sm->base == HGL_BASE_RGB
-                         : st->texenv == HGL_ENV_REPLACE && sm->base == HGL_BASE_RGBA);
+    /* the single-precision texture stage (hgl_raster_plan) */
+    const bool fk = tex && !ops && pl->fk;
     struct hgl_ftex_args fa;
     if (fk) {
-        fa.sm = sm;
+        fa.sm = st->sampler;
         fa.S[0] = t->p->S[0];
         fa.S[1] = t->p->S[1];
         fa.T[0] = t->p->T[0];
@@ -361,9 +355,9 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     struct hgl_cov_args ca = {{tri->e[0][0], tri->e[1][0], tri->e[2][0]},
                               {0.0, 0.0, 0.0},
                               {tri->band[0], tri->band[1], tri->band[2]}};
-    struct hgl_depth_args da = {tri->zplane[0], 0.0, st->depth_scale, st->depth_offset,
-                                tri->depth_offset, (double)fb->depth_max, fb->depth_max,
-                                (unsigned)st->depth_func, st->depth_write};
+    struct hgl_depth_args da = pl->da;
+    da.za = tri->zplane[0];
+    da.toffset = tri->depth_offset;
     /* (0: the sum is divided out per pixel; only the color and fog of the
      * stages below read it) */
     const double cinv = ck || (smooth && !fk) || (ops && st->fog) ? edge_sum_inverse(tri) : 0.0;
@@ -816,23 +810,21 @@ static inline void raster_part(raster_fn fn, struct tri_ctx *t, struct hgl_rect 
     }
 }
 
-void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
-                         const struct hgl_prepared *p, struct hgl_rect r)
+void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *st,
+                     struct hgl_framebuffer *fb)
 {
-    const struct hgl_rect *box = &p->tri.box;
-    r = rect_meet(r, *box);
-    if (r.x0 >= r.x1 || r.y0 >= r.y1)
-        return;
-    struct tri_ctx t = {st, fb, &p->tri, p, 0, 0, 0, 0, false, false, hgl_kernels()};
+    pl->st = st;
+    pl->fb = fb;
+    pl->k = hgl_kernels();
     const bool depth = st->depth_test && fb->depth;
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
-    const raster_fn fn =
-        raster_fns[(depth ? 8 : 0) + (p->smooth ? 4 : 0) + (tex ? 2 : 0) + (ops ? 1 : 0)];
-    /* Rows as wide as the box all hold pixels of the triangle (it touches
-     * its box's sides) and never lie inside it whole: where no plane cuts
-     * the triangle, such a part is drawn as it is, without classifying. */
-    const bool planes = p->tri.test_depth_planes || p->tri.nclip;
+    pl->depth = depth;
+    pl->tex = tex;
+    pl->ops = ops;
+    /* raster_fns' index: depth * 8 + smooth * 4 + texture * 2 + ops */
+    pl->variant = (depth ? 8u : 0u) + (tex ? 2u : 0u) + (ops ? 1u : 0u);
+    pl->less_equal = st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL;
     /* The tiles' depth bounds (fb/framebuffer.h, zmax), under LESS and
      * LEQUAL without a stencil test (whose depth-fail operation a skipped
      * pixel would miss): a part whose every pixel would fail against its
@@ -841,19 +833,71 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
      * drop one), each pixel then holds at most the triangle's depth there
      * (the less of the two), so the bound comes down to the part's
      * greatest depth value if that is less. */
-    const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
-    const bool less_equal =
-        st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL;
-    const bool hiz = !small && depth && fb->zmax && !fb->hiz_off && !st->stencil_test && less_equal;
-    /* The deferred clears of the buffers this triangle reads or writes are
+    pl->hiz = depth && fb->zmax && !fb->hiz_off && !st->stencil_test && pl->less_equal;
+    pl->lower = pl->hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
+    /* The deferred clears of the buffers a triangle reads or writes are
      * written in each tile it draws in first, but for the color of a tile
-     * the triangle overwrites whole: one it covers entirely (c == 3 below)
-     * whose every pixel passes (no alpha, stencil or stipple test; a depth
-     * test, if any, passed by the triangle's depth values wherever the tile
-     * holds the clear's) and takes the fragment's color as it is. */
-    const unsigned touch = fb->pend_any ? HGL_PEND_COLOR | (depth ? HGL_PEND_DEPTH : 0u) |
-                                              (st->stencil_test ? HGL_PEND_STENCIL : 0u)
-                                        : 0u;
+     * the triangle overwrites whole: one it covers entirely whose every
+     * pixel passes (no alpha, stencil or stipple test; a depth test, if
+     * any, passed by the triangle's depth values wherever the tile holds
+     * the clear's) and takes the fragment's color as it is. */
+    pl->touch = HGL_PEND_COLOR | (depth ? HGL_PEND_DEPTH : 0u) |
+                (st->stencil_test ? HGL_PEND_STENCIL : 0u);
+    pl->overwrite = st->color_mask == 15u && !st->blend && !st->logic_op && !st->alpha_test &&
+                    !st->stencil_test && !st->polygon_stipple && (!depth || pl->less_equal);
+    pl->late = ops && st->alpha_test;
+    /* the depth stage: no stencil, no alpha test, depth values below 2^31 */
+    pl->zk = depth && !st->stencil_test && !pl->late && fb->depth_max <= 0x7fffffffu;
+    pl->color15 = st->color_mask == 15u;
+    /* the single-precision texture stage of GL_FASTEST and GL_DONT_CARE
+     * (kern_ftex.h): the states it computes, with nothing after texturing
+     * but the write, and the depth test (if any) already done by the depth
+     * stage */
+    const struct hgl_sampler *sm = st->sampler;
+    pl->fk = tex && !ops && (!depth || pl->zk) && st->tex_float && pl->color15 &&
+             sm->pot_repeat &&
+             (st->texenv == HGL_ENV_MODULATE
+                  ? sm->base == HGL_BASE_RGBA || sm->base == HGL_BASE_RGB
+                  : st->texenv == HGL_ENV_REPLACE && sm->base == HGL_BASE_RGBA);
+    pl->da = (struct hgl_depth_args){0.0,
+                                     0.0,
+                                     st->depth_scale,
+                                     st->depth_offset,
+                                     0.0,
+                                     (double)fb->depth_max,
+                                     fb->depth_max,
+                                     (unsigned)st->depth_func,
+                                     st->depth_write};
+}
+
+void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
+                         const struct hgl_prepared *p, struct hgl_rect r)
+{
+    struct hgl_raster_plan pl;
+    hgl_raster_plan(&pl, st, fb);
+    hgl_raster_planned(&pl, p, r);
+}
+
+void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
+                        struct hgl_rect r)
+{
+    const struct hgl_rect *box = &p->tri.box;
+    r = rect_meet(r, *box);
+    if (r.x0 >= r.x1 || r.y0 >= r.y1)
+        return;
+    const struct hgl_raster_state *st = pl->st;
+    struct hgl_framebuffer *fb = pl->fb;
+    struct tri_ctx t = {pl, st, fb, &p->tri, p, 0, 0, 0, 0, false, false, pl->k};
+    const bool depth = pl->depth;
+    const raster_fn fn = raster_fns[pl->variant + (p->smooth ? 4u : 0u)];
+    /* Rows as wide as the box all hold pixels of the triangle (it touches
+     * its box's sides) and never lie inside it whole: where no plane cuts
+     * the triangle, such a part is drawn as it is, without classifying. */
+    const bool planes = p->tri.test_depth_planes || p->tri.nclip;
+    /* (hgl_raster_plan: the tiles' depth bounds, for a part not too small) */
+    const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
+    const bool hiz = !small && pl->hiz;
+    const unsigned touch = fb->pend_any ? pl->touch : 0u;
     const bool pend = (fb->pend_any & touch) != 0;
     if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
         /* (such a part is never inside the triangle whole: it lowers no
@@ -877,10 +921,8 @@ void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuff
             return;
         }
     }
-    const bool lower = hiz && st->depth_write && !st->alpha_test && !st->polygon_stipple;
-    const bool overwrite = pend && st->color_mask == 15u && !st->blend && !st->logic_op &&
-                           !st->alpha_test && !st->stencil_test && !st->polygon_stipple &&
-                           (!depth || less_equal);
+    const bool lower = hiz && pl->lower;
+    const bool overwrite = pend && pl->overwrite;
     /* The screen tiles r meets, row by row of tiles, each tile rejected or
      * accepted whole where it can be.  Neighbours in a row that classify
      * alike are drawn as one part (one span per row instead of one per
