@@ -394,6 +394,12 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
         }
         vs = g->vs[lane];
+        if (g->q.finished >> lane & 1u) {
+            if (!hgl_setup_quad(j->st, &g->q, lane, &p->tri))
+                return false;
+            hgl_prepare_attrs(j->st, vs[0], vs[1], vs[2], vs[3], p);
+            return true;
+        }
         if (g->q.decided >> lane & 1u) {
             if (!(g->q.drawn >> lane & 1u) || !hgl_setup_box_quad(j->st, &g->q, lane, &p->tri))
                 return false;

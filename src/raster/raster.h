@@ -218,10 +218,16 @@ struct hgl_box_quad {
     double v[3][3][4];  /* vertex i's X, Y and w, lane by lane */
     int x0[4], y0[4], x1[4], y1[4]; /* the boxes (drawn lanes) */
     double e[3][3][4], mag[3][3][4], det[4]; /* hgl_tri_setup's (edges lanes) */
+    /* hgl_setup_finish's (finished lanes): the edges times the sign of det */
+    double es[3][3][4], band[3][4], zplane[3][4], near[3][4], far[3][4];
     unsigned decided;   /* lanes of that case: their box is known here */
     unsigned drawn;     /* of those, the ones whose box holds a pixel centre */
     unsigned edges;     /* of those, the ones whose edges and determinant are
                            known here too (the sign of det beyond doubt) */
+    unsigned finished;  /* of those, the ones whose whole setup is known here
+                           (no user clip plane is on) */
+    unsigned between;   /* lanes whose vertices are all between the near and
+                           far planes (w > 0, |z| <= w) */
 };
 bool hgl_box_quad_ok(void);
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
@@ -229,6 +235,9 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
 /* hgl_setup_box of a drawn lane of q, from its folded vertices and box. */
 bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
                         struct hgl_tri_setup *tri);
+/* hgl_setup_box and hgl_setup_finish of a finished lane of q. */
+bool hgl_setup_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
+                    struct hgl_tri_setup *tri);
 
 /* Does the edge (a, b, c) (already sign-adjusted) own pixel centre (px, py)? */
 static inline bool hgl_edge_inside(const double e[3], double px, double py)
@@ -277,6 +286,11 @@ bool hgl_prepare_box(const struct hgl_raster_state *st, const struct hgl_rvertex
 bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                         const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                         const struct hgl_rvertex *provoking, struct hgl_prepared *p);
+/* The rest of hgl_prepare_finish once p->tri is set up whole (as
+ * hgl_setup_quad sets it up). */
+void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
+                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
+                       const struct hgl_rvertex *provoking, struct hgl_prepared *p);
 
 /* Rasterize a prepared triangle in the part of its box inside r.  Threads
  * given disjoint rectangles may run this on the same framebuffer at once;

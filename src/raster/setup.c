@@ -360,11 +360,14 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
     __m256d front = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     __m256d mnx = zero, mxx = zero, mny = zero, mxy = zero;
     __m256d V[3][3]; /* vertex i's X, Y, w */
+    __m128 Zf[3], Wf[3]; /* and its clip z and w */
     for (int i = 0; i < 3; i++) {
         __m128 x = _mm_loadu_ps(tri[0][i]->clip), y = _mm_loadu_ps(tri[n > 1][i]->clip);
         __m128 z = _mm_loadu_ps(tri[n > 2 ? 2 : 0][i]->clip);
         __m128 w = _mm_loadu_ps(tri[n > 3 ? 3 : 0][i]->clip);
         _MM_TRANSPOSE4_PS(x, y, z, w);
+        Zf[i] = z;
+        Wf[i] = w;
         const __m128 s = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_sub_ps(x, x), _mm_sub_ps(y, y)),
                                                _mm_sub_ps(z, z)),
                                     _mm_sub_ps(w, w));
@@ -442,12 +445,55 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
     const __m256d sure = _mm256_cmp_pd(_mm256_andnot_pd(sign, det), bound, _CMP_GT_OQ);
     _mm256_storeu_pd(q->det, det);
     q->edges = q->drawn & (unsigned)_mm256_movemask_pd(sure);
+    q->finished = st->nclip == 0 ? q->edges : 0u;
+    if (!q->finished)
+        return;
+    /* hgl_setup_finish: the edges times sign(det) (copysign(1, det)); the
+     * bands at the box's far corner; whether the vertices are between the
+     * planes (in float); the depth plane and the near and far ones, summed
+     * from 0 in the vertices' order, the first over |det| */
+    const __m256d s = _mm256_or_pd(_mm256_and_pd(det, sign), one);
+    for (int k = 0; k < 3; k++)
+        for (int u = 0; u < 3; u++) {
+            e[k][u] = _mm256_mul_pd(e[k][u], s);
+            _mm256_storeu_pd(q->es[k][u], e[k][u]);
+        }
+    const __m256d bx = _mm256_add_pd(_mm256_add_pd(hix, one), half);
+    const __m256d by = _mm256_add_pd(_mm256_add_pd(hiy, one), half);
+    for (int k = 0; k < 3; k++) {
+        const __m256d m = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(mag[k][0], bx), _mm256_mul_pd(mag[k][1], by)), mag[k][2]);
+        _mm256_storeu_pd(q->band[k], _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(1e-15), m),
+                                                   _mm256_set1_pd(1e-300)));
+    }
+    __m128 between = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    const __m128 fsign = _mm_set1_ps(-0.0f);
+    for (int i = 0; i < 3; i++)
+        between = _mm_and_ps(between, _mm_and_ps(_mm_cmpgt_ps(Wf[i], _mm_setzero_ps()),
+                                                 _mm_cmple_ps(_mm_andnot_ps(fsign, Zf[i]), Wf[i])));
+    q->between = (unsigned)_mm_movemask_ps(between);
+    __m256d zp[3] = {zero, zero, zero}, np[3] = {zero, zero, zero}, fp[3] = {zero, zero, zero};
+    for (int i = 0; i < 3; i++) {
+        const __m256d z = _mm256_cvtps_pd(Zf[i]), w = _mm256_cvtps_pd(Wf[i]);
+        const __m256d wpz = _mm256_add_pd(w, z), wmz = _mm256_sub_pd(w, z);
+        for (int k = 0; k < 3; k++) {
+            zp[k] = _mm256_add_pd(zp[k], _mm256_mul_pd(z, e[i][k]));
+            np[k] = _mm256_add_pd(np[k], _mm256_mul_pd(wpz, e[i][k]));
+            fp[k] = _mm256_add_pd(fp[k], _mm256_mul_pd(wmz, e[i][k]));
+        }
+    }
+    const __m256d inv = _mm256_div_pd(one, _mm256_andnot_pd(sign, det));
+    for (int k = 0; k < 3; k++) {
+        _mm256_storeu_pd(q->zplane[k], _mm256_mul_pd(zp[k], inv));
+        _mm256_storeu_pd(q->near[k], np[k]);
+        _mm256_storeu_pd(q->far[k], fp[k]);
+    }
 }
 
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
                     int n, struct hgl_box_quad *q)
 {
-    q->decided = q->drawn = q->edges = 0;
+    q->decided = q->drawn = q->edges = q->finished = 0;
     if (n > 0 && hgl_box_quad_ok())
         blinn_quad_avx2(st, tri, n > 4 ? 4 : n, q);
 }
@@ -463,7 +509,7 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
     (void)st;
     (void)tri;
     (void)n;
-    q->decided = q->drawn = q->edges = 0; /* (every lane to hgl_setup_box) */
+    q->decided = q->drawn = q->edges = q->finished = 0; /* (every lane to hgl_setup_box) */
 }
 #endif
 
@@ -483,6 +529,17 @@ bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_
         }
     tri->det = q->det[lane];
     return facing_kept(st, tri);
+}
+
+/* glPolygonOffset: factor * max(|dz/dx|, |dz/dy|) + r * units, with the
+ * slopes of the window depth plane (spec 3.5.5). */
+static void set_depth_offset(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
+{
+    tri->depth_offset = 0.0;
+    if (st->offset_fill) {
+        double zx = fabs(tri->zplane[0] * st->depth_scale), zy = fabs(tri->zplane[1] * st->depth_scale);
+        tri->depth_offset = st->offset_factor * (zx > zy ? zx : zy) + st->offset_units_z;
+    }
 }
 
 bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
@@ -557,12 +614,32 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
             q[k] = d[0] * tri->e[0][k] + d[1] * tri->e[1][k] + d[2] * tri->e[2][k];
     }
 
-    /* glPolygonOffset: factor * max(|dz/dx|, |dz/dy|) + r * units, with the
-     * slopes of the window depth plane (spec 3.5.5). */
-    tri->depth_offset = 0.0;
-    if (st->offset_fill) {
-        double zx = fabs(tri->zplane[0] * st->depth_scale), zy = fabs(tri->zplane[1] * st->depth_scale);
-        tri->depth_offset = st->offset_factor * (zx > zy ? zx : zy) + st->offset_units_z;
+    set_depth_offset(st, tri);
+    return true;
+}
+
+bool hgl_setup_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
+                    struct hgl_tri_setup *tri)
+{
+    for (int i = 0; i < 3; i++)
+        for (int k = 0; k < 3; k++) {
+            tri->v[i][k] = q->v[i][k][lane];
+            tri->e[i][k] = q->es[i][k][lane];
+            tri->mag[i][k] = q->mag[i][k][lane];
+        }
+    tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
+    tri->det = q->det[lane];
+    if (!facing_kept(st, tri))
+        return false;
+    tri->sign = tri->det > 0.0 ? 1.0 : -1.0;
+    tri->test_depth_planes = !(q->between >> lane & 1u);
+    for (int k = 0; k < 3; k++) {
+        tri->band[k] = q->band[k][lane];
+        tri->zplane[k] = q->zplane[k][lane];
+        tri->near[k] = tri->test_depth_planes ? q->near[k][lane] : 0.0;
+        tri->far[k] = tri->test_depth_planes ? q->far[k][lane] : 0.0;
     }
+    tri->nclip = 0;
+    set_depth_offset(st, tri);
     return true;
 }

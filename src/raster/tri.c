@@ -591,6 +591,14 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
 {
     if (!hgl_setup_finish(st, v0, v1, v2, &p->tri))
         return false;
+    hgl_prepare_attrs(st, v0, v1, v2, provoking, p);
+    return true;
+}
+
+void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
+                       const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
+                       const struct hgl_rvertex *provoking, struct hgl_prepared *p)
+{
     /* Two-sided lighting: back faces take the back colors (spec 2.13.1). */
     const int co = st->two_sided && !p->tri.front ? 8 : 0;
     bool smooth = !st->flat;
@@ -630,7 +638,6 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
             }
         }
     }
-    return true;
 }
 
 /* The pixels in both a and b (empty when x0 >= x1 or y0 >= y1). */

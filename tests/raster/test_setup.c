@@ -876,12 +876,16 @@ static void quad_vertex(struct rt_rng *rng, const struct hgl_raster_state *st, d
     else if (odd == 4)
         w = 0.0;
     /* window (X, Y) back to clip coordinates */
+    /* (z beyond w at times: outside the near or far plane) */
+    const double zr = rt_int(rng, 0, 9) == 0 ? 1.5 : 1.0;
     double c[4] = {(X - st->ox) / st->sx * w, (Y - st->oy) / st->sy * w,
-                   rt_range(rng, -1, 1) * w, w};
+                   rt_range(rng, -zr, zr) * w, w};
     if (w == 0.0) {
         c[0] = rt_range(rng, -1, 1);
         c[1] = rt_range(rng, -1, 1);
     }
+    if (rt_int(rng, 0, 19) == 0)
+        c[2] = rt_int(rng, 0, 1) ? w : -w; /* on the near or far plane */
     static const double odd_values[] = {INFINITY, -INFINITY, NAN, 3e38, 1e-40};
     if (odd >= 5 && odd < 8)
         c[rt_int(rng, 0, 3)] = odd_values[rt_int(rng, 0, 4)];
@@ -894,6 +898,7 @@ static void test_blinn_quad_matches(void **state)
     static const char *const impls[3] = {"c", "sse2", "avx2"};
     struct rt_rng rng = {0x5e7000b};
     int ran[3] = {0}, decided = 0, drawn = 0, edges = 0, undecided = 0, refused = 0, checked = 0;
+    int finished = 0, planes = 0, offsets = 0;
     for (int im = 0; im < 3; im++) {
         if (!hgl_kernels_force(impls[im]))
             continue;
@@ -909,6 +914,18 @@ static void test_blinn_quad_matches(void **state)
             if (iter % 97 == 0)
                 st.clip.x1 = st.clip.x0; /* empty */
             st.cull = (unsigned)(iter % 7 == 0 ? HGL_CULL_BACK : iter % 7 == 1 ? HGL_CULL_FRONT : 0);
+            /* a user clip plane (the whole setup is then left to
+             * hgl_setup_finish), a polygon offset */
+            if (iter % 11 == 3) {
+                st.nclip = 1;
+                const double pl[4] = {0.3, -0.2, 0.1, 0.05};
+                memcpy(st.clip_plane[0], pl, sizeof pl);
+            }
+            if (iter % 13 == 5) {
+                st.offset_fill = true;
+                st.offset_factor = 1.5;
+                st.offset_units_z = 3e-7;
+            }
             const int n = 1 + (int)rt_int(&rng, 0, 3);
             struct hgl_rvertex v[4][3];
             const struct hgl_rvertex *tri[4][3];
@@ -939,6 +956,7 @@ static void test_blinn_quad_matches(void **state)
                         (q.decided >> n) == 0u);
             if (im < 2)
                 assert_int_equal(q.decided, 0u); /* (the quad path is AVX2's) */
+            assert_true((q.finished & ~q.edges) == 0u && (st.nclip == 0 || q.finished == 0u));
             for (int k = 0; k < n; k++) {
                 struct hgl_tri_setup want, got;
                 memset(&want, 0, sizeof want);
@@ -964,18 +982,44 @@ static void test_blinn_quad_matches(void **state)
                              "and [%d,%d)x[%d,%d))",
                              impls[im], iter, k, got.box.x0, got.box.x1, got.box.y0, got.box.y1,
                              want.box.x0, want.box.x1, want.box.y0, want.box.y1);
+                /* and the whole setup: hgl_setup_quad where the lane is
+                 * finished, hgl_setup_finish after the box otherwise */
+                if (!w_ok)
+                    continue;
+                const bool wf = hgl_setup_finish(&st, tri[k][0], tri[k][1], tri[k][2], &want);
+                bool gf;
+                memset(&got, 0, sizeof got);
+                if (q.finished >> k & 1u) {
+                    finished++;
+                    planes += want.test_depth_planes;
+                    offsets += st.offset_fill;
+                    gf = hgl_setup_quad(&st, &q, k, &got);
+                } else {
+                    gf = hgl_setup_box(&st, tri[k][0], tri[k][1], tri[k][2], &got) &&
+                         hgl_setup_finish(&st, tri[k][0], tri[k][1], tri[k][2], &got);
+                }
+                if (gf != wf)
+                    fail_msg("%s, group %d, triangle %d: the finished quad says %d, "
+                             "hgl_setup_finish %d",
+                             impls[im], iter, k, gf, wf);
+                if (wf && memcmp(&got, &want, sizeof got) != 0)
+                    fail_msg("%s, group %d, triangle %d: the finished setups differ", impls[im],
+                             iter, k);
             }
         }
     }
     if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
     print_message("quad boxes: %d triangles (%d decided, %d of them drawn, %d with their "
-                  "edges; %d left to hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
-                  checked, decided, drawn, edges, undecided, refused, ran[0], ran[1], ran[2]);
+                  "edges, %d finished: %d with the depth planes, %d with an offset; %d left to "
+                  "hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
+                  checked, decided, drawn, edges, finished, planes, offsets, undecided, refused,
+                  ran[0], ran[1], ran[2]);
     assert_int_equal(ran[0], 1);
     if (ran[2]) { /* each outcome reached */
         assert_true(decided > 3000 && drawn > 1000 && decided - drawn > 1000);
         assert_true(edges > 1000 && drawn - edges > 20); /* (the exact sign's) */
+        assert_true(finished > 800 && edges - finished > 50 && planes > 50 && offsets > 30);
         assert_true(undecided > 3000 && refused > decided - drawn);
     }
 }
