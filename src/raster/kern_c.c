@@ -57,5 +57,12 @@ void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov
             hgl_ftex_pixel(f, &c, i, rgba + 4 * i);
 }
 
-const struct hgl_kernels hgl_kernels_c = {"c",      cov_c,          depth_c,         color_c,
-                                          zrange_c, hgl_bilinear_c, hgl_trilinear_c, hgl_ftex_c};
+bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
+                const struct hgl_color_args *c, uint8_t *rgba, size_t stride)
+{
+    return hgl_ref_tiny(b, d, zbuf, c, rgba, stride);
+}
+
+const struct hgl_kernels hgl_kernels_c = {"c",        cov_c,          depth_c,
+                                          color_c,    zrange_c,       hgl_bilinear_c,
+                                          hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c};

@@ -85,6 +85,47 @@ static inline void hgl_ref_color(const struct hgl_color_args *c, int x, uint8_t 
         out[k] = hgl_ref_unorm8(c->c0[k] + l1 * c->d1[k] + l2 * c->d2[k]);
 }
 
+/* The small box's stages (kernels.h, hgl_tiny_args), pixel by pixel. */
+static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
+                                uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
+                                size_t stride)
+{
+    struct hgl_cov_args cv;
+    struct hgl_color_args cr = *c;
+    struct hgl_depth_args dr = *d;
+    dr.za = b->z[0];
+    for (int k = 0; k < 3; k++) {
+        cv.a[k] = cr.a[k] = b->e[k][0];
+        cv.band[k] = b->band[k];
+    }
+    unsigned in[HGL_TINY];
+    for (int j = 0; j < b->h; j++) {
+        const double py = (b->y0 + j) + 0.5;
+        for (int k = 0; k < 3; k++)
+            cv.r[k] = b->e[k][1] * py + b->e[k][2];
+        in[j] = 0;
+        for (int i = 0; i < b->w; i++) {
+            const unsigned v = hgl_ref_cov(&cv, b->x0 + i);
+            if (v == 2)
+                return false;
+            in[j] |= v << i;
+        }
+    }
+    for (int j = 0; j < b->h; j++) {
+        if (!in[j])
+            continue;
+        const double py = (b->y0 + j) + 0.5;
+        dr.rz = b->z[1] * py + b->z[2];
+        for (int k = 0; k < 3; k++)
+            cr.r[k] = b->e[k][1] * py + b->e[k][2];
+        const size_t row = (size_t)(b->y0 + j) * stride;
+        for (int i = 0; i < b->w; i++)
+            if ((in[j] >> i & 1u) && hgl_ref_depth(&dr, b->x0 + i, zbuf + row))
+                hgl_ref_color(&cr, b->x0 + i, rgba + 4 * (row + (size_t)(b->x0 + i)));
+    }
+    return true;
+}
+
 /* v / 255.0 for every 8-bit v, folded by the compiler exactly as the
  * division rounds it (the table of fragment/texture.c, again). */
 #define HGL_U1(n) (n) / 255.0

@@ -407,7 +407,9 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
     }
 }
 
+/* (the small box's stages: the plain C ones; two doubles a vector gain
+ * little on boxes of a few pixels) */
 const struct hgl_kernels hgl_kernels_sse2 = {"sse2",      cov_sse2,       depth_sse2,
                                              color_sse2,  zrange_sse2,    hgl_bilinear_c,
-                                             hgl_trilinear_c, ftex_sse2};
+                                             hgl_trilinear_c, ftex_sse2,  hgl_tiny_c};
 #endif

@@ -14,6 +14,7 @@
 #define HGL_RASTER_KERNELS_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* Chunks of a row the stages work on at once. */
@@ -89,6 +90,24 @@ struct hgl_ftex_args {
     float c0[4], d1[4], d2[4];
 };
 
+/* A small triangle's box at once: rows y0 .. y0 + h - 1 and columns x0 ..
+ * x0 + w - 1 (1 <= w, h <= HGL_TINY) of its setup's edges e (the rows of
+ * hgl_tri_setup's e: (a, b, c) each), bands and depth plane z.  Each row
+ * has the pixel loop's values for it, r_k = e[k][1] (y + 0.5) + e[k][2]
+ * for the edges and rz = z[1] (y + 0.5) + z[2] for depth, and each pixel
+ * the coverage stage's answer with them; when some pixel's answer is 2
+ * (in doubt), false, and nothing is written.  Else the depth stage (d,
+ * whose za and rz are not read; zbuf the depth buffer, stride values a
+ * row) of the covered pixels, then the color stage (c, whose a and r are
+ * not read; rgba the color buffer, stride pixels a row) of those that
+ * pass, row by row; true.  Only the box's pixels are read or written. */
+#define HGL_TINY 4
+struct hgl_tiny_args {
+    int x0, y0, w, h;
+    const double (*e)[3];
+    const double *band, *z;
+};
+
 struct hgl_kernels {
     const char *name;
     unsigned (*coverage)(const struct hgl_cov_args *c, int x0, int n, uint8_t *cov);
@@ -99,6 +118,8 @@ struct hgl_kernels {
     hgl_bilinear_fn bilinear;
     hgl_trilinear_fn trilinear;
     void (*ftex)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
+    bool (*tiny)(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
+                 const struct hgl_color_args *c, uint8_t *rgba, size_t stride);
 };
 
 extern const struct hgl_kernels hgl_kernels_c;
@@ -108,6 +129,8 @@ void hgl_bilinear_c(const struct hgl_teximage *im, double s, double t, double ou
 void hgl_trilinear_c(const struct hgl_teximage *a, const struct hgl_teximage *b, double s,
                      double t, double f, double out[4]);
 void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
+bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
+                const struct hgl_color_args *c, uint8_t *rgba, size_t stride);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;

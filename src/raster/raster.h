@@ -318,11 +318,16 @@ struct hgl_raster_plan {
     bool zk;            /* the depth stage of kernels.h */
     bool color15;       /* all four channels written */
     bool fk;            /* the single-precision texture stage (kern_ftex.h) */
+    bool tiny;          /* a small box's smooth color through the kernels' tiny
+                           stage (kernels.h, hgl_tiny_args) */
     unsigned touch;     /* the buffers whose deferred clears a triangle resolves */
     struct hgl_depth_args da; /* the depth stage's arguments but the triangle's */
 };
 void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *st,
                      struct hgl_framebuffer *fb);
+/* Whether plans use the tiny stage where they can (true; the tests turn
+ * it off to compare). */
+extern bool hgl_raster_tiny_on;
 void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
                         struct hgl_rect r);
 

@@ -817,6 +817,8 @@ static inline void raster_part(raster_fn fn, struct tri_ctx *t, struct hgl_rect 
     }
 }
 
+bool hgl_raster_tiny_on = true;
+
 void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *st,
                      struct hgl_framebuffer *fb)
 {
@@ -866,6 +868,8 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
              (st->texenv == HGL_ENV_MODULATE
                   ? sm->base == HGL_BASE_RGBA || sm->base == HGL_BASE_RGB
                   : st->texenv == HGL_ENV_REPLACE && sm->base == HGL_BASE_RGBA);
+    pl->tiny = hgl_raster_tiny_on && pl->zk && !tex && !ops && pl->color15 &&
+               !st->polygon_stipple;
     pl->da = (struct hgl_depth_args){0.0,
                                      0.0,
                                      st->depth_scale,
@@ -875,6 +879,28 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                                      fb->depth_max,
                                      (unsigned)st->depth_func,
                                      st->depth_write};
+}
+
+/* hgl_raster_planned's part r (not empty) of a small triangle through the
+ * tiny stage: false, nothing drawn, when a pixel's coverage is in doubt. */
+static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
+                        struct hgl_rect r)
+{
+    const struct hgl_tri_setup *tri = &p->tri;
+    struct hgl_framebuffer *fb = pl->fb;
+    struct hgl_depth_args da = pl->da;
+    da.toffset = tri->depth_offset;
+    struct hgl_color_args cc;
+    cc.inv = edge_sum_inverse(tri);
+    for (int k = 0; k < 4; k++) {
+        const double a0 = p->color[0][k];
+        cc.c0[k] = a0;
+        cc.d1[k] = p->color[1][k] - a0;
+        cc.d2[k] = p->color[2][k] - a0;
+    }
+    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0,
+                                    (const double(*)[3])tri->e, tri->band, tri->zplane};
+    return pl->k->tiny(&b, &da, fb->depth, &cc, fb->color, (size_t)fb->width);
 }
 
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
@@ -906,6 +932,17 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
     const bool hiz = !small && pl->hiz;
     const unsigned touch = fb->pend_any ? pl->touch : 0u;
     const bool pend = (fb->pend_any & touch) != 0;
+    /* A box of a few pixels (most of a small triangle's), smooth, where
+     * only the coverage, depth and color stages run: all three over the
+     * box at once, the same values pixel by pixel as the rows compute (and
+     * with a pixel in doubt, the rows do it).  (Such a part is too small
+     * for the tiles' depth bounds, and covers no tile whole.) */
+    if (pl->tiny && p->smooth && !planes && r.x1 - r.x0 <= HGL_TINY && r.y1 - r.y0 <= HGL_TINY) {
+        if (pend)
+            resolve_rect(fb, r, touch);
+        if (raster_tiny(pl, p, r))
+            return;
+    }
     if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
         /* (such a part is never inside the triangle whole: it lowers no
          * bound and overwrites no tile; and one too small for the bounds

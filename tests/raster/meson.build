@@ -14,6 +14,7 @@ unit_tests += [
   ['raster_prims', files('test_prims.c'), 'public', 'raster'],
   ['raster_parallel', files('test_parallel.c'), 'public', 'raster'],
   ['raster_hierarchy', files('test_hierarchy.c'), 'internal', 'raster'],
+  ['raster_tiny', files('test_tiny.c'), 'internal', 'raster'],
 ]
 unit_tests += [['raster_hiz', files('test_hiz.c'), 'internal', 'raster']]
 unit_tests += [['raster_deferred_clear', files('test_deferred_clear.c'), 'internal', 'raster']]

@@ -150,6 +150,88 @@ static void check_color(const struct hgl_kernels *k)
     }
 }
 
+/* The small box's stages: a small triangle's edges (window-space edge
+ * functions of three points near the box, the band mostly small, now and
+ * then wide enough to leave a pixel in doubt), a depth plane, the depth
+ * buffer and colors random. */
+static void check_tiny(const struct hgl_kernels *k)
+{
+    const struct hgl_kernels *c = &hgl_kernels_c;
+    enum { ZW = 40, ZH = 12 };
+    int doubt = 0, drawn = 0;
+    for (int it = 0; it < 20000; it++) {
+        struct hgl_tiny_args b;
+        b.w = 1 + (int)(next() % HGL_TINY);
+        b.h = 1 + (int)(next() % HGL_TINY);
+        b.x0 = (int)(next() % (ZW - HGL_TINY));
+        b.y0 = (int)(next() % (ZH - HGL_TINY));
+        double P[3][2], e[3][3], band[3], z[3];
+        for (int i = 0; i < 3; i++) {
+            P[i][0] = b.x0 + urand() * 6.0 - 1.0;
+            P[i][1] = b.y0 + urand() * 6.0 - 1.0;
+        }
+        for (int i = 0; i < 3; i++) {
+            const double *p0 = P[(i + 1) % 3], *p1 = P[(i + 2) % 3];
+            e[i][0] = p0[1] - p1[1];
+            e[i][1] = p1[0] - p0[0];
+            e[i][2] = p0[0] * p1[1] - p1[0] * p0[1];
+            band[i] = next() % 16 ? 1e-12 * urand() : urand() * 2.0;
+        }
+        /* (positive inside, as the setup's edges are) */
+        if (e[0][0] * P[0][0] + e[0][1] * P[0][1] + e[0][2] < 0.0)
+            for (int i = 0; i < 3; i++)
+                for (int u = 0; u < 3; u++)
+                    e[i][u] = -e[i][u];
+        if (next() % 8 == 0) /* an edge value exactly at its band at the first pixel */
+            band[0] = fabs(e[0][0] * (b.x0 + 0.5) + (e[0][1] * (b.y0 + 0.5) + e[0][2]));
+        z[0] = val(1e-2);
+        z[1] = val(1e-2);
+        z[2] = next() % 8 ? urand() * 2.0 - 1.0 : val(2.0);
+        b.e = (const double(*)[3])e;
+        b.band = band;
+        b.z = z;
+        struct hgl_depth_args d;
+        const uint32_t max = it % 2 ? 0xffffffu : 0xffffu;
+        d.za = d.rz = 0.0;
+        d.scale = next() % 5 ? 0.5 : -0.5;
+        d.offset = 0.5;
+        d.toffset = next() % 3 ? 0.0 : val(1e-4);
+        d.dmax = (double)max;
+        d.max = max;
+        d.func = (unsigned)(it % 8);
+        d.write = next() % 4 != 0;
+        struct hgl_color_args a;
+        memset(&a, 0, sizeof a);
+        for (int ch = 0; ch < 4; ch++) {
+            a.c0[ch] = next() % 10 ? urand() : val(2.0);
+            a.d1[ch] = urand() - a.c0[ch];
+            a.d2[ch] = urand() - a.c0[ch];
+        }
+        a.inv = next() % 3 ? 0.0 : 1.0 / (1.0 + urand() * 30.0);
+        uint32_t zw[ZW * ZH], zg[ZW * ZH];
+        uint8_t cw[4 * ZW * ZH], cg[4 * ZW * ZH];
+        for (int i = 0; i < ZW * ZH; i++)
+            zw[i] = (uint32_t)(next() % ((uint64_t)max + 1));
+        memcpy(zg, zw, sizeof zw);
+        for (size_t i = 0; i < sizeof cw; i++)
+            cw[i] = (uint8_t)next();
+        memcpy(cg, cw, sizeof cw);
+        uint8_t c0[4 * ZW * ZH];
+        memcpy(c0, cw, sizeof cw);
+        const bool rw = c->tiny(&b, &d, zw, &a, cw, ZW), rg = k->tiny(&b, &d, zg, &a, cg, ZW);
+        assert_int_equal(rw, rg);
+        assert_memory_equal(zw, zg, sizeof zw);
+        assert_memory_equal(cw, cg, sizeof cw);
+        doubt += !rw;
+        drawn += memcmp(cw, c0, sizeof cw) != 0;
+        if (!rw) /* (nothing written then) */
+            assert_memory_equal(cw, c0, sizeof cw);
+    }
+    /* both outcomes reached, and pixels drawn */
+    print_message("simd %s: tiny boxes: %d in doubt, %d drawn\n", k->name, doubt, drawn);
+    assert_true(doubt > 200 && drawn > 2000);
+}
+
 static void check_texture(const struct hgl_kernels *k)
 {
     const struct hgl_kernels *c = &hgl_kernels_c;
@@ -378,6 +460,7 @@ static void test_kernels_identical(void **state)
         check_coverage(k);
         check_depth(k);
         check_color(k);
+        check_tiny(k);
         check_texture(k);
         check_ftex(k);
         tried++;
