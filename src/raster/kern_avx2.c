@@ -744,7 +744,7 @@ AVX2 static inline __m128i tiny_load(const uint32_t *z, int w)
 
 AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
                            uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
-                           size_t stride)
+                           size_t stride, unsigned *pass)
 {
     const __m256d px = _mm256_add_pd(_mm256_set1_pd((double)b->x0), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
     __m256d ax[3];
@@ -770,13 +770,14 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
         rows[j] = mi & cols;
         any |= rows[j];
     }
+    for (int j = 0; j < b->h; j++)
+        pass[j] = 0;
     if (!any)
         return true;
     const __m256d za = _mm256_mul_pd(_mm256_set1_pd(b->z[0]), px);
     const __m128i maxv = _mm_set1_epi32((int)d->max), bias = _mm_set1_epi32((int)0x80000000u);
     const __m128i fl = _mm_set1_epi32(d->func & 1 ? -1 : 0), fe = _mm_set1_epi32(d->func & 2 ? -1 : 0),
                   fg = _mm_set1_epi32(d->func & 4 ? -1 : 0);
-    const __m256d c0 = _mm256_loadu_pd(c->c0), d1 = _mm256_loadu_pd(c->d1), d2 = _mm256_loadu_pd(c->d2);
     for (int j = 0; j < b->h; j++) {
         unsigned row = rows[j];
         if (!row)
@@ -801,10 +802,18 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
         const __m128i ok = _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, fl), _mm_and_si128(eq, fe)),
                                         _mm_and_si128(gt, fg));
         row &= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(ok));
+        pass[j] = row;
         if (!row)
             continue;
         uint32_t zv[4];
         _mm_storeu_si128((__m128i *)(void *)zv, z);
+        if (!c) {
+            if (d->write)
+                for (unsigned q = row; q; q &= q - 1)
+                    zrow[__builtin_ctz(q)] = zv[__builtin_ctz(q)];
+            continue;
+        }
+        const __m256d c0 = _mm256_loadu_pd(c->c0), d1 = _mm256_loadu_pd(c->d1), d2 = _mm256_loadu_pd(c->d2);
         /* the color stage (color_avx2's), a pixel's four channels a vector */
         const __m256d inv = c->inv != 0.0
                                 ? _mm256_set1_pd(c->inv)

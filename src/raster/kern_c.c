@@ -58,9 +58,9 @@ void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov
 }
 
 bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
-                const struct hgl_color_args *c, uint8_t *rgba, size_t stride)
+                const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass)
 {
-    return hgl_ref_tiny(b, d, zbuf, c, rgba, stride);
+    return hgl_ref_tiny(b, d, zbuf, c, rgba, stride, pass);
 }
 
 const struct hgl_kernels hgl_kernels_c = {"c",        cov_c,          depth_c,

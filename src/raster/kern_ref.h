@@ -88,10 +88,12 @@ static inline void hgl_ref_color(const struct hgl_color_args *c, int x, uint8_t 
 /* The small box's stages (kernels.h, hgl_tiny_args), pixel by pixel. */
 static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
                                 uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
-                                size_t stride)
+                                size_t stride, unsigned *pass)
 {
     struct hgl_cov_args cv;
-    struct hgl_color_args cr = *c;
+    struct hgl_color_args cr = {{0.0}, {0.0}, {0.0}, {0.0}, {0.0}, 0.0};
+    if (c)
+        cr = *c;
     struct hgl_depth_args dr = *d;
     dr.za = b->z[0];
     for (int k = 0; k < 3; k++) {
@@ -112,6 +114,7 @@ static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_
         }
     }
     for (int j = 0; j < b->h; j++) {
+        pass[j] = 0;
         if (!in[j])
             continue;
         const double py = (b->y0 + j) + 0.5;
@@ -120,8 +123,11 @@ static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_
             cr.r[k] = b->e[k][1] * py + b->e[k][2];
         const size_t row = (size_t)(b->y0 + j) * stride;
         for (int i = 0; i < b->w; i++)
-            if ((in[j] >> i & 1u) && hgl_ref_depth(&dr, b->x0 + i, zbuf + row))
-                hgl_ref_color(&cr, b->x0 + i, rgba + 4 * (row + (size_t)(b->x0 + i)));
+            if ((in[j] >> i & 1u) && hgl_ref_depth(&dr, b->x0 + i, zbuf + row)) {
+                pass[j] |= 1u << i;
+                if (c)
+                    hgl_ref_color(&cr, b->x0 + i, rgba + 4 * (row + (size_t)(b->x0 + i)));
+            }
     }
     return true;
 }

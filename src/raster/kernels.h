@@ -98,9 +98,11 @@ struct hgl_ftex_args {
  * the coverage stage's answer with them; when some pixel's answer is 2
  * (in doubt), false, and nothing is written.  Else the depth stage (d,
  * whose za and rz are not read; zbuf the depth buffer, stride values a
- * row) of the covered pixels, then the color stage (c, whose a and r are
- * not read; rgba the color buffer, stride pixels a row) of those that
- * pass, row by row; true.  Only the box's pixels are read or written. */
+ * row) of the covered pixels, then, unless c is NULL, the color stage (c,
+ * whose a and r are not read; rgba the color buffer, stride pixels a row)
+ * of those that pass, row by row; true, and pass[j] has bit i set where
+ * pixel (x0 + i, y0 + j) passed.  Only the box's pixels are read or
+ * written. */
 #define HGL_TINY 4
 struct hgl_tiny_args {
     int x0, y0, w, h;
@@ -119,7 +121,7 @@ struct hgl_kernels {
     hgl_trilinear_fn trilinear;
     void (*ftex)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
     bool (*tiny)(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
-                 const struct hgl_color_args *c, uint8_t *rgba, size_t stride);
+                 const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass);
 };
 
 extern const struct hgl_kernels hgl_kernels_c;
@@ -130,7 +132,7 @@ void hgl_trilinear_c(const struct hgl_teximage *a, const struct hgl_teximage *b,
                      double t, double f, double out[4]);
 void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
 bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
-                const struct hgl_color_args *c, uint8_t *rgba, size_t stride);
+                const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;

@@ -320,6 +320,7 @@ struct hgl_raster_plan {
     bool fk;            /* the single-precision texture stage (kern_ftex.h) */
     bool tiny;          /* a small box's smooth color through the kernels' tiny
                            stage (kernels.h, hgl_tiny_args) */
+    bool tiny_tex;      /* ... its depth there, then the float texture stage */
     unsigned touch;     /* the buffers whose deferred clears a triangle resolves */
     struct hgl_depth_args da; /* the depth stage's arguments but the triangle's */
 };

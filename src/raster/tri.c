@@ -295,6 +295,30 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
     }
 }
 
+/* The float texture stage's arguments for triangle p but the row's. */
+static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl_prepared *p,
+                             bool smooth, struct hgl_ftex_args *fa)
+{
+    fa->sm = st->sampler;
+    fa->S[0] = p->S[0];
+    fa->S[1] = p->S[1];
+    fa->T[0] = p->T[0];
+    fa->T[1] = p->T[1];
+    fa->Q[0] = p->Q[0];
+    fa->Q[1] = p->Q[1];
+    fa->smooth = smooth;
+    fa->replace = st->texenv == HGL_ENV_REPLACE;
+    fa->affine = p->tex_affine;
+    for (int k = 0; k < 3; k++)
+        fa->a[k] = p->tri.e[k][0];
+    for (int k = 0; k < 4; k++) {
+        const float a0 = smooth ? p->color[0][k] : (float)p->flat_color[k];
+        fa->c0[k] = a0;
+        fa->d1[k] = smooth ? p->color[1][k] - a0 : 0.0f;
+        fa->d2[k] = smooth ? p->color[2][k] - a0 : 0.0f;
+    }
+}
+
 /* The pixel loop.  Constant flags: depth (a depth test runs), smooth (color
  * is interpolated), tex (a texture is sampled), ops (any of the alpha test,
  * stencil test, fog, blending or logic op is on).  With no alpha test, stencil
@@ -331,26 +355,8 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     /* the single-precision texture stage (hgl_raster_plan) */
     const bool fk = tex && !ops && pl->fk;
     struct hgl_ftex_args fa;
-    if (fk) {
-        fa.sm = st->sampler;
-        fa.S[0] = t->p->S[0];
-        fa.S[1] = t->p->S[1];
-        fa.T[0] = t->p->T[0];
-        fa.T[1] = t->p->T[1];
-        fa.Q[0] = t->p->Q[0];
-        fa.Q[1] = t->p->Q[1];
-        fa.smooth = smooth;
-        fa.replace = st->texenv == HGL_ENV_REPLACE;
-        fa.affine = t->p->tex_affine;
-        for (int k = 0; k < 3; k++)
-            fa.a[k] = tri->e[k][0];
-        for (int k = 0; k < 4; k++) {
-            const float a0 = smooth ? t->p->color[0][k] : (float)t->p->flat_color[k];
-            fa.c0[k] = a0;
-            fa.d1[k] = smooth ? t->p->color[1][k] - a0 : 0.0f;
-            fa.d2[k] = smooth ? t->p->color[2][k] - a0 : 0.0f;
-        }
-    }
+    if (fk)
+        ftex_args(st, t->p, smooth, &fa);
 
     struct hgl_cov_args ca = {{tri->e[0][0], tri->e[1][0], tri->e[2][0]},
                               {0.0, 0.0, 0.0},
@@ -870,6 +876,7 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                   : st->texenv == HGL_ENV_REPLACE && sm->base == HGL_BASE_RGBA);
     pl->tiny = hgl_raster_tiny_on && pl->zk && !tex && !ops && pl->color15 &&
                !st->polygon_stipple;
+    pl->tiny_tex = hgl_raster_tiny_on && pl->fk && pl->zk && !st->polygon_stipple;
     pl->da = (struct hgl_depth_args){0.0,
                                      0.0,
                                      st->depth_scale,
@@ -882,7 +889,8 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
 }
 
 /* hgl_raster_planned's part r (not empty) of a small triangle through the
- * tiny stage: false, nothing drawn, when a pixel's coverage is in doubt. */
+ * tiny stage (and the texture stage after it): false, nothing drawn, when
+ * a pixel's coverage is in doubt. */
 static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
                         struct hgl_rect r)
 {
@@ -890,17 +898,59 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     struct hgl_framebuffer *fb = pl->fb;
     struct hgl_depth_args da = pl->da;
     da.toffset = tri->depth_offset;
-    struct hgl_color_args cc;
-    cc.inv = edge_sum_inverse(tri);
-    for (int k = 0; k < 4; k++) {
-        const double a0 = p->color[0][k];
-        cc.c0[k] = a0;
-        cc.d1[k] = p->color[1][k] - a0;
-        cc.d2[k] = p->color[2][k] - a0;
-    }
     const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0,
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
-    return pl->k->tiny(&b, &da, fb->depth, &cc, fb->color, (size_t)fb->width);
+    unsigned pass[HGL_TINY];
+    const size_t stride = (size_t)fb->width;
+    /* (textured, the rows' lines of the depth and color buffers asked for
+     * at once, as the pixel loop asks for them: the texture stage between
+     * the depth and the color writes would wait for them row by row) */
+    for (int y = r.y0; pl->tiny_tex && y < r.y1; y++) {
+        const size_t a0 = (size_t)y * stride + (size_t)r.x0, a1 = a0 + (size_t)(b.w - 1);
+        __builtin_prefetch(fb->depth + a0, 1);
+        __builtin_prefetch(fb->depth + a1, 1);
+        __builtin_prefetch(fb->color + 4 * a0, 1);
+        __builtin_prefetch(fb->color + 4 * a1, 1);
+    }
+    if (!pl->tiny_tex) {
+        struct hgl_color_args cc;
+        cc.inv = edge_sum_inverse(tri);
+        for (int k = 0; k < 4; k++) {
+            const double a0 = p->color[0][k];
+            cc.c0[k] = a0;
+            cc.d1[k] = p->color[1][k] - a0;
+            cc.d2[k] = p->color[2][k] - a0;
+        }
+        return pl->k->tiny(&b, &da, fb->depth, &cc, fb->color, stride, pass);
+    }
+    /* textured: the coverage and depth of the box, then the texture stage
+     * row by row, in the rows' chunks (an aligned group of HGL_CHUNK pixels
+     * each), as the pixel loop has them */
+    if (!pl->k->tiny(&b, &da, fb->depth, NULL, NULL, stride, pass))
+        return false;
+    struct hgl_ftex_args fa;
+    ftex_args(pl->st, p, p->smooth, &fa);
+    const int split = (r.x0 & ~(HGL_CHUNK - 1)) + HGL_CHUNK; /* (the next group's first pixel) */
+    for (int j = 0; j < b.h; j++) {
+        if (!pass[j])
+            continue;
+        const double py = (r.y0 + j) + 0.5;
+        fa.rs = p->S[1] * py + p->S[2];
+        fa.rt = p->T[1] * py + p->T[2];
+        fa.rq = p->Q[1] * py + p->Q[2];
+        for (int k = 0; k < 3; k++)
+            fa.r[k] = tri->e[k][1] * py + tri->e[k][2];
+        uint8_t cov[HGL_TINY];
+        for (int i = 0; i < HGL_TINY; i++)
+            cov[i] = (uint8_t)(pass[j] >> i & 1u);
+        uint8_t *out = fb->color + 4 * ((size_t)(r.y0 + j) * stride);
+        const int n0 = split < r.x1 ? split - r.x0 : b.w;
+        if (pass[j] & ((1u << n0) - 1u))
+            pl->k->ftex(&fa, r.x0, n0, cov, out + 4 * (size_t)r.x0);
+        if (n0 < b.w && pass[j] >> n0)
+            pl->k->ftex(&fa, split, b.w - n0, cov + n0, out + 4 * (size_t)split);
+    }
+    return true;
 }
 
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
@@ -937,7 +987,8 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
      * box at once, the same values pixel by pixel as the rows compute (and
      * with a pixel in doubt, the rows do it).  (Such a part is too small
      * for the tiles' depth bounds, and covers no tile whole.) */
-    if (pl->tiny && p->smooth && !planes && r.x1 - r.x0 <= HGL_TINY && r.y1 - r.y0 <= HGL_TINY) {
+    if (((pl->tiny && p->smooth) || pl->tiny_tex) && !planes && r.x1 - r.x0 <= HGL_TINY &&
+        r.y1 - r.y0 <= HGL_TINY) {
         if (pend)
             resolve_rect(fb, r, touch);
         if (raster_tiny(pl, p, r))

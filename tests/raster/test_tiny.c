@@ -3,7 +3,9 @@
  * triangle's coverage, depth and color over its box at once) draw what the
  * pixel loop's rows draw.
  *
- * Sequences of small smooth triangles (boxes of one to about six pixels a
+ * Sequences of small smooth triangles, untextured and textured (the float
+ * texture stage after the tiny stage's coverage and depth, under each
+ * filter), (boxes of one to about six pixels a
  * side, w varying from vertex to vertex, vertices now and then exactly on
  * pixel centres so that some pixel's coverage is in doubt and the rows
  * must decide it), overlapping in a framebuffer of several tiles so that
@@ -40,9 +42,35 @@ struct scene {
     struct hgl_rvertex v[NTRIS][3];
 };
 
-static void make_scene(struct rt_rng *rng, int it, struct scene *s)
+/* A mipmapped RGBA texture of random texels, 32 x 32 down to 1 x 1, with
+ * filter f (the float texture stage's states: power-of-two sides, GL_REPEAT). */
+static uint8_t texels[32 * 32 * 4];
+
+static void make_sampler(struct rt_rng *rng, int f, struct hgl_sampler *sm)
+{
+    for (size_t i = 0; i < sizeof texels; i++)
+        texels[i] = (uint8_t)rt_int(rng, 0, 255);
+    memset(sm, 0, sizeof *sm);
+    sm->dims = 2;
+    sm->base = HGL_BASE_RGBA;
+    sm->max_level = 5;
+    for (int l = 0; l <= 5; l++)
+        sm->level[l] = (struct hgl_teximage){32 >> l, 32 >> l, 0, texels};
+    sm->min_filter = (enum hgl_filter)f;
+    sm->mag_filter = HGL_FILTER_LINEAR;
+    sm->min_lod = -1000.0;
+    sm->max_lod = 1000.0;
+    sm->pot_repeat = true;
+}
+
+static void make_scene(struct rt_rng *rng, int it, const struct hgl_sampler *sm, struct scene *s)
 {
     s->st = rt_viewport_state(0, 0, FW, FH, FW, FH);
+    if (sm) { /* the float texture stage: GL_DONT_CARE's, MODULATE or REPLACE */
+        s->st.sampler = sm;
+        s->st.texenv = it % 4 == 1 ? HGL_ENV_REPLACE : HGL_ENV_MODULATE;
+        s->st.tex_float = true;
+    }
     s->st.depth_test = true;
     s->st.depth_func = (enum hgl_depth_func)(it % 8);
     s->st.depth_write = it % 3 != 2;
@@ -79,6 +107,10 @@ static void make_scene(struct rt_rng *rng, int it, struct scene *s)
             const double z = (z0 + rt_range(rng, -0.05, 0.05)) * w;
             rt_rvertex_rgba(&s->v[t][i], (X - s->st.ox) / s->st.sx * w,
                             (Y - s->st.oy) / s->st.sy * w, z, w, rgba[i]);
+            /* texture coordinates a few texels apart (s, t, and q = 1) */
+            s->v[t][i].attr[4] = (float)(X / 5.0 + rt_range(rng, -0.02, 0.02));
+            s->v[t][i].attr[5] = (float)(Y / 7.0 + rt_range(rng, -0.02, 0.02));
+            s->v[t][i].attr[7] = 1.0f;
         }
     }
 }
@@ -94,7 +126,7 @@ static void draw(const struct scene *s, struct hgl_framebuffer *fb, bool tiles, 
         struct hgl_prepared p;
         if (!hgl_prepare_triangle(&s->st, &v[0], &v[1], &v[2], &v[2], &p))
             continue;
-        *small += p.smooth && p.tri.box.x1 - p.tri.box.x0 <= HGL_TINY &&
+        *small += (p.smooth || s->st.sampler) && p.tri.box.x1 - p.tri.box.x0 <= HGL_TINY &&
                   p.tri.box.y1 - p.tri.box.y0 <= HGL_TINY;
         if (!tiles) {
             hgl_draw_triangle(&s->st, fb, &v[0], &v[1], &v[2], &v[2]);
@@ -120,13 +152,18 @@ static void test_tiny_as_rows(void **state)
     assert_true(hgl_fb_resize(&fa, FW, FH) && hgl_fb_resize(&fr, FW, FH));
     const size_t cbytes = (size_t)FW * FH * 4, zbytes = (size_t)FW * FH * sizeof(uint32_t);
     int ran = 0, small = 0, differ = 0, changed = 0;
+    struct hgl_sampler sm;
     for (int im = 0; im < 3; im++) {
         if (!hgl_kernels_force(impls[im]))
             continue;
         ran++;
         struct rt_rng rng = {0x7171u + (uint64_t)im};
-        for (int it = 0; it < 24; it++) {
-            make_scene(&rng, it, s);
+        for (int it = 0; it < 48; it++) {
+            /* untextured, then textured under each filter in turn */
+            const bool tex = it >= 24;
+            if (tex)
+                make_sampler(&rng, it % 6, &sm);
+            make_scene(&rng, it, tex ? &sm : NULL, s);
             for (int tiles = 0; tiles < 2; tiles++) {
                 int n = 0;
                 hgl_raster_tiny_on = true;
@@ -137,10 +174,10 @@ static void test_tiny_as_rows(void **state)
                 small += n / 2;
                 if (memcmp(fa.color, fr.color, cbytes) != 0 || memcmp(fa.depth, fr.depth, zbytes) != 0) {
                     if (differ++ < 5)
-                        print_error("%s, scene %d (depth function %d, writes %d)%s: the tiny "
+                        print_error("%s, scene %d (depth function %d, writes %d%s)%s: the tiny "
                                     "stage draws differently\n",
                                     impls[im], it, (int)s->st.depth_func, s->st.depth_write,
-                                    tiles ? ", tile by tile" : "");
+                                    tex ? ", textured" : "", tiles ? ", tile by tile" : "");
                 }
                 /* (the scene draws something: not all the background) */
                 for (size_t i = 0; i < cbytes; i += 4)
@@ -158,7 +195,7 @@ static void test_tiny_as_rows(void **state)
     hgl_fb_free(&fr);
     free(s);
     assert_int_equal(differ, 0);
-    assert_true(ran >= 1 && small > ran * 24 * 2 * NTRIS / 3 && changed >= ran * 24 * 2 * 3 / 4);
+    assert_true(ran >= 1 && small > ran * 48 * 2 * NTRIS / 3 && changed >= ran * 48 * 2 * 3 / 4);
 }
 
 int main(void)

@@ -158,7 +158,7 @@ static void check_tiny(const struct hgl_kernels *k)
 {
     const struct hgl_kernels *c = &hgl_kernels_c;
     enum { ZW = 40, ZH = 12 };
-    int doubt = 0, drawn = 0;
+    int doubt = 0, drawn = 0, passed = 0;
     for (int it = 0; it < 20000; it++) {
         struct hgl_tiny_args b;
         b.w = 1 + (int)(next() % HGL_TINY);
@@ -218,18 +218,25 @@ static void check_tiny(const struct hgl_kernels *k)
         memcpy(cg, cw, sizeof cw);
         uint8_t c0[4 * ZW * ZH];
         memcpy(c0, cw, sizeof cw);
-        const bool rw = c->tiny(&b, &d, zw, &a, cw, ZW), rg = k->tiny(&b, &d, zg, &a, cg, ZW);
+        /* (a quarter of them without the color stage) */
+        const struct hgl_color_args *ap = it % 4 == 3 ? NULL : &a;
+        unsigned pw[HGL_TINY], pg[HGL_TINY];
+        const bool rw = c->tiny(&b, &d, zw, ap, cw, ZW, pw), rg = k->tiny(&b, &d, zg, ap, cg, ZW, pg);
+        if (rw)
+            assert_memory_equal(pw, pg, (size_t)b.h * sizeof pw[0]);
         assert_int_equal(rw, rg);
         assert_memory_equal(zw, zg, sizeof zw);
         assert_memory_equal(cw, cg, sizeof cw);
         doubt += !rw;
         drawn += memcmp(cw, c0, sizeof cw) != 0;
+        for (int j = 0; rw && !ap && j < b.h; j++)
+            passed += pw[j] != 0;
         if (!rw) /* (nothing written then) */
             assert_memory_equal(cw, c0, sizeof cw);
     }
     /* both outcomes reached, and pixels drawn */
     print_message("simd %s: tiny boxes: %d in doubt, %d drawn\n", k->name, doubt, drawn);
-    assert_true(doubt > 200 && drawn > 2000);
+    assert_true(doubt > 200 && drawn > 1500 && passed > 500);
 }
 
 static void check_texture(const struct hgl_kernels *k)
