@@ -746,25 +746,36 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
                            uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
                            size_t stride, unsigned *pass)
 {
-    const __m256d px = _mm256_add_pd(_mm256_set1_pd((double)b->x0), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
-    __m256d ax[3];
-    for (int k = 0; k < 3; k++)
-        ax[k] = _mm256_mul_pd(_mm256_set1_pd(b->e[k][0]), px);
-    /* the coverage of every row first (each row's edge values kept in
-     * registers for its color) */
+    /* (a row in one or two vectors of four pixels: half h is columns 4h on) */
+    const int halves = b->w > 4 ? 2 : 1;
+    const __m256d step = _mm256_setr_pd(0.5, 1.5, 2.5, 3.5);
+    __m256d px[2], ax[2][3];
+    for (int h = 0; h < halves; h++) {
+        px[h] = _mm256_add_pd(_mm256_set1_pd((double)(b->x0 + 4 * h)), step);
+        for (int k = 0; k < 3; k++)
+            ax[h][k] = _mm256_mul_pd(_mm256_set1_pd(b->e[k][0]), px[h]);
+    }
+    /* the coverage of every row first (each row's edge values kept for
+     * its color) */
     const unsigned cols = (1u << b->w) - 1u;
-    __m256d E[HGL_TINY][3];
-    unsigned rows[HGL_TINY], any = 0;
+    __m256d E[HGL_TINY_H][2][3];
+    unsigned rows[HGL_TINY_H], any = 0;
     for (int j = 0; j < b->h; j++) {
         const double py = (b->y0 + j) + 0.5;
-        __m256d in = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), out = _mm256_setzero_pd();
-        for (int k = 0; k < 3; k++) {
-            const double r = b->e[k][1] * py + b->e[k][2];
-            E[j][k] = _mm256_add_pd(ax[k], _mm256_set1_pd(r));
-            in = _mm256_and_pd(in, _mm256_cmp_pd(E[j][k], _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
-            out = _mm256_or_pd(out, _mm256_cmp_pd(E[j][k], _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
+        double r[3];
+        for (int k = 0; k < 3; k++)
+            r[k] = b->e[k][1] * py + b->e[k][2];
+        unsigned mi = 0, mo = 0;
+        for (int h = 0; h < halves; h++) {
+            __m256d in = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), out = _mm256_setzero_pd();
+            for (int k = 0; k < 3; k++) {
+                E[j][h][k] = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[k]));
+                in = _mm256_and_pd(in, _mm256_cmp_pd(E[j][h][k], _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
+                out = _mm256_or_pd(out, _mm256_cmp_pd(E[j][h][k], _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
+            }
+            mi |= (unsigned)_mm256_movemask_pd(in) << (4 * h);
+            mo |= (unsigned)_mm256_movemask_pd(out) << (4 * h);
         }
-        const unsigned mi = (unsigned)_mm256_movemask_pd(in), mo = (unsigned)_mm256_movemask_pd(out);
         if (~(mi | mo) & cols)
             return false;
         rows[j] = mi & cols;
@@ -774,7 +785,6 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
         pass[j] = 0;
     if (!any)
         return true;
-    const __m256d za = _mm256_mul_pd(_mm256_set1_pd(b->z[0]), px);
     const __m128i maxv = _mm_set1_epi32((int)d->max), bias = _mm_set1_epi32((int)0x80000000u);
     const __m128i fl = _mm_set1_epi32(d->func & 1 ? -1 : 0), fe = _mm_set1_epi32(d->func & 2 ? -1 : 0),
                   fg = _mm_set1_epi32(d->func & 4 ? -1 : 0);
@@ -784,44 +794,56 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
             continue;
         const double py = (b->y0 + j) + 0.5;
         const size_t at = (size_t)(b->y0 + j) * stride + (size_t)b->x0;
+        uint32_t *zrow = zbuf + at;
         /* the depth stage (depth_avx2's operations) */
         const double rz = b->z[1] * py + b->z[2];
-        const __m256d v = _mm256_add_pd(
-            _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(za, _mm256_set1_pd(rz)), _mm256_set1_pd(d->scale)),
-                          _mm256_set1_pd(d->offset)),
-            _mm256_set1_pd(d->toffset));
-        const __m128i t = _mm256_cvttpd_epi32(
-            _mm256_add_pd(_mm256_mul_pd(v, _mm256_set1_pd(d->dmax)), _mm256_set1_pd(0.5)));
-        const __m128i gt0 = mask32(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_GT_OQ));
-        const __m128i ge1 = mask32(_mm256_cmp_pd(v, _mm256_set1_pd(1.0), _CMP_GE_OQ));
-        const __m128i z = _mm_blendv_epi8(_mm_and_si128(t, gt0), maxv, ge1);
-        uint32_t *zrow = zbuf + at;
-        const __m128i zs = _mm_xor_si128(z, bias), ss = _mm_xor_si128(tiny_load(zrow, b->w), bias);
-        const __m128i lt = _mm_cmpgt_epi32(ss, zs), eq = _mm_cmpeq_epi32(zs, ss),
-                      gt = _mm_cmpgt_epi32(zs, ss);
-        const __m128i ok = _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, fl), _mm_and_si128(eq, fe)),
-                                        _mm_and_si128(gt, fg));
-        row &= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(ok));
+        uint32_t zv[8];
+        unsigned ok = 0;
+        for (int h = 0; h < halves; h++) {
+            if (!(row >> (4 * h) & 15u))
+                continue;
+            const __m256d v = _mm256_add_pd(
+                _mm256_add_pd(
+                    _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->z[0]), px[h]), _mm256_set1_pd(rz)),
+                                  _mm256_set1_pd(d->scale)),
+                    _mm256_set1_pd(d->offset)),
+                _mm256_set1_pd(d->toffset));
+            const __m128i t = _mm256_cvttpd_epi32(
+                _mm256_add_pd(_mm256_mul_pd(v, _mm256_set1_pd(d->dmax)), _mm256_set1_pd(0.5)));
+            const __m128i gt0 = mask32(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_GT_OQ));
+            const __m128i ge1 = mask32(_mm256_cmp_pd(v, _mm256_set1_pd(1.0), _CMP_GE_OQ));
+            const __m128i z = _mm_blendv_epi8(_mm_and_si128(t, gt0), maxv, ge1);
+            const int n = b->w - 4 * h < 4 ? b->w - 4 * h : 4;
+            const __m128i zs = _mm_xor_si128(z, bias), ss = _mm_xor_si128(tiny_load(zrow + 4 * h, n), bias);
+            const __m128i lt = _mm_cmpgt_epi32(ss, zs), eq = _mm_cmpeq_epi32(zs, ss),
+                          gt = _mm_cmpgt_epi32(zs, ss);
+            const __m128i m = _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, fl), _mm_and_si128(eq, fe)),
+                                           _mm_and_si128(gt, fg));
+            ok |= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)) << (4 * h);
+            _mm_storeu_si128((__m128i *)(void *)(zv + 4 * h), z);
+        }
+        row &= ok;
         pass[j] = row;
         if (!row)
             continue;
-        uint32_t zv[4];
-        _mm_storeu_si128((__m128i *)(void *)zv, z);
         if (!c) {
             if (d->write)
                 for (unsigned q = row; q; q &= q - 1)
                     zrow[__builtin_ctz(q)] = zv[__builtin_ctz(q)];
             continue;
         }
-        const __m256d c0 = _mm256_loadu_pd(c->c0), d1 = _mm256_loadu_pd(c->d1), d2 = _mm256_loadu_pd(c->d2);
         /* the color stage (color_avx2's), a pixel's four channels a vector */
-        const __m256d inv = c->inv != 0.0
-                                ? _mm256_set1_pd(c->inv)
-                                : _mm256_div_pd(_mm256_set1_pd(1.0),
-                                                _mm256_add_pd(_mm256_add_pd(E[j][0], E[j][1]), E[j][2]));
-        double l1[4], l2[4];
-        _mm256_storeu_pd(l1, _mm256_mul_pd(E[j][1], inv));
-        _mm256_storeu_pd(l2, _mm256_mul_pd(E[j][2], inv));
+        double l1[8], l2[8];
+        for (int h = 0; h < halves; h++) {
+            const __m256d inv =
+                c->inv != 0.0
+                    ? _mm256_set1_pd(c->inv)
+                    : _mm256_div_pd(_mm256_set1_pd(1.0),
+                                    _mm256_add_pd(_mm256_add_pd(E[j][h][0], E[j][h][1]), E[j][h][2]));
+            _mm256_storeu_pd(l1 + 4 * h, _mm256_mul_pd(E[j][h][1], inv));
+            _mm256_storeu_pd(l2 + 4 * h, _mm256_mul_pd(E[j][h][2], inv));
+        }
+        const __m256d c0 = _mm256_loadu_pd(c->c0), d1 = _mm256_loadu_pd(c->d1), d2 = _mm256_loadu_pd(c->d2);
         uint8_t *out = rgba + 4 * at;
         for (unsigned q = row; q; q &= q - 1) {
             const int i = __builtin_ctz(q);

@@ -100,7 +100,7 @@ static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_
         cv.a[k] = cr.a[k] = b->e[k][0];
         cv.band[k] = b->band[k];
     }
-    unsigned in[HGL_TINY];
+    unsigned in[HGL_TINY_H];
     for (int j = 0; j < b->h; j++) {
         const double py = (b->y0 + j) + 0.5;
         for (int k = 0; k < 3; k++)

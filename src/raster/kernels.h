@@ -91,7 +91,7 @@ struct hgl_ftex_args {
 };
 
 /* A small triangle's box at once: rows y0 .. y0 + h - 1 and columns x0 ..
- * x0 + w - 1 (1 <= w, h <= HGL_TINY) of its setup's edges e (the rows of
+ * x0 + w - 1 (1 <= w <= HGL_TINY_W, 1 <= h <= HGL_TINY_H) of its setup's edges e (the rows of
  * hgl_tri_setup's e: (a, b, c) each), bands and depth plane z.  Each row
  * has the pixel loop's values for it, r_k = e[k][1] (y + 0.5) + e[k][2]
  * for the edges and rz = z[1] (y + 0.5) + z[2] for depth, and each pixel
@@ -103,7 +103,8 @@ struct hgl_ftex_args {
  * of those that pass, row by row; true, and pass[j] has bit i set where
  * pixel (x0 + i, y0 + j) passed.  Only the box's pixels are read or
  * written. */
-#define HGL_TINY 4
+#define HGL_TINY_W 8
+#define HGL_TINY_H 4
 struct hgl_tiny_args {
     int x0, y0, w, h;
     const double (*e)[3];

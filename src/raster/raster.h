@@ -168,7 +168,6 @@ struct hgl_tri_setup {
     bool front;         /* front-facing per glFrontFace */
     int nclip;              /* user clip planes that cut the triangle */
     double v[3][3];     /* the folded vertices (X, Y, w) */
-    double mag[3][3];   /* |p| + |q| of the two products of each e[i][k] = p - q */
     double near[3];     /* sum (w_i + z_i) e_i, times sign(det): >= 0 inside */
     double far[3];      /* sum (w_i - z_i) e_i, times sign(det): >= 0 inside */
     double clip[HGL_MAX_CLIP_PLANES][3]; /* sum (plane . v_i) e_i: >= 0 inside */

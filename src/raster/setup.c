@@ -297,10 +297,24 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
 
 /* The rest of hgl_setup_box, from the folded vertices tri->v and the box:
  * the edge functions, the determinant, the facing and culling. */
+/* The band of doubt of each edge: its double value differs from the exact
+ * one by at most ~5 ulps of M = Ax |px| + Ay |py| + Az, the sums of the
+ * magnitudes of its products (mag, cross3_mag's); 1e-15 M (8 ulps) at the
+ * box's far corner bounds that.  Inside the band the pixel loop decides
+ * exactly. */
+static void set_bands(struct hgl_tri_setup *tri, const double mag[3][3])
+{
+    const double bx = tri->box.x1 + 0.5, by = tri->box.y1 + 0.5;
+    for (int i = 0; i < 3; i++) {
+        const double *m = mag[i];
+        tri->band[i] = 1e-15 * (m[0] * bx + m[1] * by + m[2]) + 1e-300;
+    }
+}
+
 static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
 {
     double (*V)[3] = tri->v;
-    double (*mag)[3] = tri->mag;
+    double mag[3][3];
     cross3_mag(V[1], V[2], tri->e[0], mag[0]);
     cross3_mag(V[2], V[0], tri->e[1], mag[1]);
     cross3_mag(V[0], V[1], tri->e[2], mag[2]);
@@ -321,7 +335,10 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
             det = sign * (dbound > DBL_MIN ? dbound : DBL_MIN); /* the sign that is right */
     }
     tri->det = det;
-    return facing_kept(st, tri);
+    if (!facing_kept(st, tri))
+        return false;
+    set_bands(tri, (const double(*)[3])mag);
+    return true;
 }
 
 #if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
@@ -522,13 +539,17 @@ bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_
     tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
     if (!(q->edges >> lane & 1u))
         return setup_edges(st, tri);
+    double mag[3][3];
     for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++) {
             tri->e[i][k] = q->e[i][k][lane];
-            tri->mag[i][k] = q->mag[i][k][lane];
+            mag[i][k] = q->mag[i][k][lane];
         }
     tri->det = q->det[lane];
-    return facing_kept(st, tri);
+    if (!facing_kept(st, tri))
+        return false;
+    set_bands(tri, (const double(*)[3])mag);
+    return true;
 }
 
 /* glPolygonOffset: factor * max(|dz/dx|, |dz/dy|) + r * units, with the
@@ -554,16 +575,8 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
     for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++)
             tri->e[i][k] *= s;
-    /* The band of doubt of each edge: its double value differs from the
-     * exact one by at most ~5 ulps of M = Ax |px| + Ay |py| + Az, the sums of
-     * the magnitudes of its products; 1e-15 M (8 ulps) at the box's far
-     * corner bounds that.  Inside the band the pixel loop decides exactly. */
+    /* (the bands of doubt are setup_edges') */
     tri->sign = s;
-    const double bx = tri->box.x1 + 0.5, by = tri->box.y1 + 0.5;
-    for (int i = 0; i < 3; i++) {
-        const double *m = tri->mag[i]; /* (setup_box's) */
-        tri->band[i] = 1e-15 * (m[0] * bx + m[1] * by + m[2]) + 1e-300;
-    }
 
     /* The planes z = -w and z = w, and z itself, as combinations of the
      * edge functions: sum_i u_i E_i / |det| interpolates u linearly in clip
@@ -625,7 +638,6 @@ bool hgl_setup_quad(const struct hgl_raster_state *st, const struct hgl_box_quad
         for (int k = 0; k < 3; k++) {
             tri->v[i][k] = q->v[i][k][lane];
             tri->e[i][k] = q->es[i][k][lane];
-            tri->mag[i][k] = q->mag[i][k][lane];
         }
     tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
     tri->det = q->det[lane];

@@ -900,7 +900,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     da.toffset = tri->depth_offset;
     const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0,
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
-    unsigned pass[HGL_TINY];
+    unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
     /* (textured, the rows' lines of the depth and color buffers asked for
      * at once, as the pixel loop asks for them: the texture stage between
@@ -940,8 +940,8 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         fa.rq = p->Q[1] * py + p->Q[2];
         for (int k = 0; k < 3; k++)
             fa.r[k] = tri->e[k][1] * py + tri->e[k][2];
-        uint8_t cov[HGL_TINY];
-        for (int i = 0; i < HGL_TINY; i++)
+        uint8_t cov[HGL_TINY_W];
+        for (int i = 0; i < HGL_TINY_W; i++)
             cov[i] = (uint8_t)(pass[j] >> i & 1u);
         uint8_t *out = fb->color + 4 * ((size_t)(r.y0 + j) * stride);
         const int n0 = split < r.x1 ? split - r.x0 : b.w;
@@ -982,13 +982,14 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
     const bool hiz = !small && pl->hiz;
     const unsigned touch = fb->pend_any ? pl->touch : 0u;
     const bool pend = (fb->pend_any & touch) != 0;
-    /* A box of a few pixels (most of a small triangle's), smooth, where
-     * only the coverage, depth and color stages run: all three over the
-     * box at once, the same values pixel by pixel as the rows compute (and
-     * with a pixel in doubt, the rows do it).  (Such a part is too small
-     * for the tiles' depth bounds, and covers no tile whole.) */
-    if (((pl->tiny && p->smooth) || pl->tiny_tex) && !planes && r.x1 - r.x0 <= HGL_TINY &&
-        r.y1 - r.y0 <= HGL_TINY) {
+    /* A box of a few pixels (most of a small triangle's) where only the
+     * coverage, depth and color stages run, the color smooth (or the float
+     * texture stage after the first two): the tiny stage over the box at
+     * once, the same values pixel by pixel as the rows compute (and with a
+     * pixel in doubt, the rows do it).  (Such a part is too small for the
+     * tiles' depth bounds, and covers no tile whole.) */
+    if (((pl->tiny && p->smooth) || pl->tiny_tex) && !planes && r.x1 - r.x0 <= HGL_TINY_W &&
+        r.y1 - r.y0 <= HGL_TINY_H) {
         if (pend)
             resolve_rect(fb, r, touch);
         if (raster_tiny(pl, p, r))

@@ -87,7 +87,7 @@ static void make_scene(struct rt_rng *rng, int it, const struct hgl_sampler *sm,
             cx = HGL_TILE_W * (double)rt_int(rng, 1, 2) + rt_range(rng, -3, 3);
             cy = HGL_TILE_H * (double)rt_int(rng, 1, 3) + rt_range(rng, -3, 3);
         }
-        const double span = rt_range(rng, 0.3, 6.0);
+        const double span = rt_range(rng, 0.3, 9.0);
         const float z0 = (float)rt_range(rng, -0.9, 0.9);
         float rgba[3][4];
         for (int i = 0; i < 3; i++)
@@ -126,8 +126,8 @@ static void draw(const struct scene *s, struct hgl_framebuffer *fb, bool tiles, 
         struct hgl_prepared p;
         if (!hgl_prepare_triangle(&s->st, &v[0], &v[1], &v[2], &v[2], &p))
             continue;
-        *small += (p.smooth || s->st.sampler) && p.tri.box.x1 - p.tri.box.x0 <= HGL_TINY &&
-                  p.tri.box.y1 - p.tri.box.y0 <= HGL_TINY;
+        *small += (p.smooth || s->st.sampler) && p.tri.box.x1 - p.tri.box.x0 <= HGL_TINY_W &&
+                  p.tri.box.y1 - p.tri.box.y0 <= HGL_TINY_H;
         if (!tiles) {
             hgl_draw_triangle(&s->st, fb, &v[0], &v[1], &v[2], &v[2]);
             continue;

@@ -150,7 +150,8 @@ static void check_color(const struct hgl_kernels *k)
     }
 }
 
-/* The small box's stages: a small triangle's edges (window-space edge
+/* The small box's stages (boxes of 1 to 8 pixels across, 1 to 4 down): a
+ * small triangle's edges (window-space edge
  * functions of three points near the box, the band mostly small, now and
  * then wide enough to leave a pixel in doubt), a depth plane, the depth
  * buffer and colors random. */
@@ -161,13 +162,13 @@ static void check_tiny(const struct hgl_kernels *k)
     int doubt = 0, drawn = 0, passed = 0;
     for (int it = 0; it < 20000; it++) {
         struct hgl_tiny_args b;
-        b.w = 1 + (int)(next() % HGL_TINY);
-        b.h = 1 + (int)(next() % HGL_TINY);
-        b.x0 = (int)(next() % (ZW - HGL_TINY));
-        b.y0 = (int)(next() % (ZH - HGL_TINY));
+        b.w = 1 + (int)(next() % HGL_TINY_W);
+        b.h = 1 + (int)(next() % HGL_TINY_H);
+        b.x0 = (int)(next() % (ZW - HGL_TINY_W));
+        b.y0 = (int)(next() % (ZH - HGL_TINY_H));
         double P[3][2], e[3][3], band[3], z[3];
         for (int i = 0; i < 3; i++) {
-            P[i][0] = b.x0 + urand() * 6.0 - 1.0;
+            P[i][0] = b.x0 + urand() * (b.w + 2.0) - 1.0;
             P[i][1] = b.y0 + urand() * 6.0 - 1.0;
         }
         for (int i = 0; i < 3; i++) {
@@ -220,7 +221,7 @@ static void check_tiny(const struct hgl_kernels *k)
         memcpy(c0, cw, sizeof cw);
         /* (a quarter of them without the color stage) */
         const struct hgl_color_args *ap = it % 4 == 3 ? NULL : &a;
-        unsigned pw[HGL_TINY], pg[HGL_TINY];
+        unsigned pw[HGL_TINY_H], pg[HGL_TINY_H];
         const bool rw = c->tiny(&b, &d, zw, ap, cw, ZW, pw), rg = k->tiny(&b, &d, zg, ap, cg, ZW, pg);
         if (rw)
             assert_memory_equal(pw, pg, (size_t)b.h * sizeof pw[0]);
