@@ -742,12 +742,14 @@ AVX2 static inline __m128i tiny_load(const uint32_t *z, int w)
     return v;
 }
 
-AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
-                           uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
-                           size_t stride, unsigned *pass)
+/* (a row in one or two vectors of four pixels: half h is columns 4h on;
+ * inline for each, so that a box four pixels wide or less has no loop over
+ * its halves) */
+AVX2 __attribute__((always_inline)) static inline bool
+tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
+            const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass,
+            const int halves)
 {
-    /* (a row in one or two vectors of four pixels: half h is columns 4h on) */
-    const int halves = b->w > 4 ? 2 : 1;
     const __m256d step = _mm256_setr_pd(0.5, 1.5, 2.5, 3.5);
     __m256d px[2], ax[2][3];
     for (int h = 0; h < halves; h++) {
@@ -855,6 +857,14 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
         }
     }
     return true;
+}
+
+AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
+                           uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
+                           size_t stride, unsigned *pass)
+{
+    return b->w > 4 ? tiny_halves(b, d, zbuf, c, rgba, stride, pass, 2)
+                    : tiny_halves(b, d, zbuf, c, rgba, stride, pass, 1);
 }
 
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
