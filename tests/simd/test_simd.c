@@ -85,22 +85,31 @@ static void check_coverage(const struct hgl_kernels *k)
     }
 }
 
+/* A depth stage's arguments for case it, depth values up to max: the
+ * range mapped either way, a polygon offset at times, each function. */
+static struct hgl_depth_args depth_args(int it, uint32_t max, double za, double rz, bool write)
+{
+    struct hgl_depth_args d;
+    d.za = za;
+    d.rz = rz;
+    d.scale = next() % 5 ? 0.5 : -0.5;
+    d.offset = 0.5;
+    d.toffset = next() % 3 ? 0.0 : val(1e-4);
+    d.dmax = (double)max;
+    d.max = max;
+    d.func = (unsigned)(it % 8);
+    d.write = write;
+    return d;
+}
+
 static void check_depth(const struct hgl_kernels *k)
 {
     const struct hgl_kernels *c = &hgl_kernels_c;
     const int bits[] = {16, 24, 31};
     for (int it = 0; it < 20000; it++) {
-        struct hgl_depth_args d;
-        uint32_t max = (uint32_t)((1ull << bits[it % 3]) - 1);
-        d.za = next() % 8 ? val(1e-3) : val(1.0);
-        d.rz = val(1.5);
-        d.scale = next() % 5 ? 0.5 : -0.5;
-        d.offset = 0.5;
-        d.toffset = next() % 3 ? 0.0 : val(1e-4);
-        d.dmax = (double)max;
-        d.max = max;
-        d.func = (unsigned)(it % 8);
-        d.write = next() % 2;
+        const uint32_t max = (uint32_t)((1ull << bits[it % 3]) - 1);
+        const double za = next() % 8 ? val(1e-3) : val(1.0), rz = val(1.5);
+        struct hgl_depth_args d = depth_args(it, max, za, rz, next() % 2);
         int x0 = (int)(next() % 200), n = 1 + (int)(next() % HGL_CHUNK);
         uint32_t zw[300], zg[300];
         for (int i = 0; i < 300; i++)
@@ -191,16 +200,8 @@ static void check_tiny(const struct hgl_kernels *k)
         b.e = (const double(*)[3])e;
         b.band = band;
         b.z = z;
-        struct hgl_depth_args d;
         const uint32_t max = it % 2 ? 0xffffffu : 0xffffu;
-        d.za = d.rz = 0.0;
-        d.scale = next() % 5 ? 0.5 : -0.5;
-        d.offset = 0.5;
-        d.toffset = next() % 3 ? 0.0 : val(1e-4);
-        d.dmax = (double)max;
-        d.max = max;
-        d.func = (unsigned)(it % 8);
-        d.write = next() % 4 != 0;
+        const struct hgl_depth_args d = depth_args(it, max, 0.0, 0.0, next() % 4 != 0);
         struct hgl_color_args a;
         memset(&a, 0, sizeof a);
         for (int ch = 0; ch < 4; ch++) {
