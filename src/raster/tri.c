@@ -792,7 +792,12 @@ static void resolve_rect(struct hgl_framebuffer *fb, struct hgl_rect r, unsigned
 {
     /* (r is in the framebuffer: no negative coordinates) */
     const unsigned tx0 = (unsigned)r.x0 / HGL_TILE_W, tx1 = (unsigned)(r.x1 - 1) / HGL_TILE_W;
-    for (unsigned ty = (unsigned)r.y0 / HGL_TILE_H; ty <= (unsigned)(r.y1 - 1) / HGL_TILE_H; ty++)
+    const unsigned ty0 = (unsigned)r.y0 / HGL_TILE_H, ty1 = (unsigned)(r.y1 - 1) / HGL_TILE_H;
+    if (tx0 == tx1 && ty0 == ty1) { /* (one tile: a small triangle's mostly) */
+        hgl_fb_resolve_tile(fb, (int)(ty0 * (unsigned)fb->tiles_x + tx0), bits);
+        return;
+    }
+    for (unsigned ty = ty0; ty <= ty1; ty++)
         for (unsigned tx = tx0; tx <= tx1; tx++)
             hgl_fb_resolve_tile(fb, (int)(ty * (unsigned)fb->tiles_x + tx), bits);
 }
@@ -970,16 +975,10 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
         return;
     const struct hgl_raster_state *st = pl->st;
     struct hgl_framebuffer *fb = pl->fb;
-    struct tri_ctx t = {pl, st, fb, &p->tri, p, 0, 0, 0, 0, false, false, pl->k};
-    const bool depth = pl->depth;
-    const raster_fn fn = raster_fns[pl->variant + (p->smooth ? 4u : 0u)];
     /* Rows as wide as the box all hold pixels of the triangle (it touches
      * its box's sides) and never lie inside it whole: where no plane cuts
      * the triangle, such a part is drawn as it is, without classifying. */
     const bool planes = p->tri.test_depth_planes || p->tri.nclip;
-    /* (hgl_raster_plan: the tiles' depth bounds, for a part not too small) */
-    const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
-    const bool hiz = !small && pl->hiz;
     const unsigned touch = fb->pend_any ? pl->touch : 0u;
     const bool pend = (fb->pend_any & touch) != 0;
     /* A box of a few pixels (most of a small triangle's) where only the
@@ -995,6 +994,12 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
         if (raster_tiny(pl, p, r))
             return;
     }
+    struct tri_ctx t = {pl, st, fb, &p->tri, p, 0, 0, 0, 0, false, false, pl->k};
+    const bool depth = pl->depth;
+    const raster_fn fn = raster_fns[pl->variant + (p->smooth ? 4u : 0u)];
+    /* (hgl_raster_plan: the tiles' depth bounds, for a part not too small) */
+    const bool small = (r.x1 - r.x0) * (r.y1 - r.y0) < 4 * HIZ_MIN_PIXELS;
+    const bool hiz = !small && pl->hiz;
     if (!planes && r.x0 == box->x0 && r.x1 == box->x1) {
         /* (such a part is never inside the triangle whole: it lowers no
          * bound and overwrites no tile; and one too small for the bounds
