@@ -757,23 +757,22 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         for (int k = 0; k < 3; k++)
             ax[h][k] = _mm256_mul_pd(_mm256_set1_pd(b->e[k][0]), px[h]);
     }
-    /* the coverage of every row first (each row's edge values kept for
-     * its color) */
+    /* the coverage of every row first (each row's values at x = 0 kept:
+     * its color's edge values are these again) */
     const unsigned cols = (1u << b->w) - 1u;
-    __m256d E[HGL_TINY_H][2][3];
+    double r[HGL_TINY_H][3];
     unsigned rows[HGL_TINY_H], any = 0;
     for (int j = 0; j < b->h; j++) {
         const double py = (b->y0 + j) + 0.5;
-        double r[3];
         for (int k = 0; k < 3; k++)
-            r[k] = b->e[k][1] * py + b->e[k][2];
+            r[j][k] = b->e[k][1] * py + b->e[k][2];
         unsigned mi = 0, mo = 0;
         for (int h = 0; h < halves; h++) {
             __m256d in = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), out = _mm256_setzero_pd();
             for (int k = 0; k < 3; k++) {
-                E[j][h][k] = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[k]));
-                in = _mm256_and_pd(in, _mm256_cmp_pd(E[j][h][k], _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
-                out = _mm256_or_pd(out, _mm256_cmp_pd(E[j][h][k], _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
+                const __m256d E = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[j][k]));
+                in = _mm256_and_pd(in, _mm256_cmp_pd(E, _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
+                out = _mm256_or_pd(out, _mm256_cmp_pd(E, _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
             }
             mi |= (unsigned)_mm256_movemask_pd(in) << (4 * h);
             mo |= (unsigned)_mm256_movemask_pd(out) << (4 * h);
@@ -837,13 +836,15 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         /* the color stage (color_avx2's), a pixel's four channels a vector */
         double l1[8], l2[8];
         for (int h = 0; h < halves; h++) {
+            __m256d E[3];
+            for (int k = 0; k < 3; k++)
+                E[k] = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[j][k]));
             const __m256d inv =
                 c->inv != 0.0
                     ? _mm256_set1_pd(c->inv)
-                    : _mm256_div_pd(_mm256_set1_pd(1.0),
-                                    _mm256_add_pd(_mm256_add_pd(E[j][h][0], E[j][h][1]), E[j][h][2]));
-            _mm256_storeu_pd(l1 + 4 * h, _mm256_mul_pd(E[j][h][1], inv));
-            _mm256_storeu_pd(l2 + 4 * h, _mm256_mul_pd(E[j][h][2], inv));
+                    : _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
+            _mm256_storeu_pd(l1 + 4 * h, _mm256_mul_pd(E[1], inv));
+            _mm256_storeu_pd(l2 + 4 * h, _mm256_mul_pd(E[2], inv));
         }
         const __m256d c0 = _mm256_loadu_pd(c->c0), d1 = _mm256_loadu_pd(c->d1), d2 = _mm256_loadu_pd(c->d2);
         uint8_t *out = rgba + 4 * at;
