@@ -68,17 +68,40 @@ AVX2 static unsigned cov_avx2(const struct hgl_cov_args *c, int x0, int n, uint8
     return any;
 }
 
+/* The stored depth values of four pixels whose window depth is
+ * ((zx + rz) scale + offset) + toffset (zx: za times their x), as
+ * hgl_depth_stored makes them (max < 2^31, so the signed conversion holds). */
+AVX2 static inline __m128i depth_values4(const struct hgl_depth_args *d, __m256d zx, double rz)
+{
+    const __m256d v = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(zx, _mm256_set1_pd(rz)), _mm256_set1_pd(d->scale)),
+                      _mm256_set1_pd(d->offset)),
+        _mm256_set1_pd(d->toffset));
+    const __m128i t = _mm256_cvttpd_epi32(
+        _mm256_add_pd(_mm256_mul_pd(v, _mm256_set1_pd(d->dmax)), _mm256_set1_pd(0.5)));
+    const __m128i gt0 = mask32(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_GT_OQ));
+    const __m128i ge1 = mask32(_mm256_cmp_pd(v, _mm256_set1_pd(1.0), _CMP_GE_OQ));
+    return _mm_blendv_epi8(_mm_and_si128(t, gt0), _mm_set1_epi32((int)d->max), ge1);
+}
+
+/* The lanes where value z passes against the stored one under d->func
+ * (1 less, 2 equal, 4 greater), compared unsigned. */
+AVX2 static inline __m128i depth_pass4(const struct hgl_depth_args *d, __m128i z, __m128i stored)
+{
+    const __m128i bias = _mm_set1_epi32((int)0x80000000u);
+    const __m128i zs = _mm_xor_si128(z, bias), ss = _mm_xor_si128(stored, bias);
+    const __m128i lt = _mm_cmpgt_epi32(ss, zs), eq = _mm_cmpeq_epi32(zs, ss),
+                  gt = _mm_cmpgt_epi32(zs, ss);
+    return _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, _mm_set1_epi32(d->func & 1 ? -1 : 0)),
+                                     _mm_and_si128(eq, _mm_set1_epi32(d->func & 2 ? -1 : 0))),
+                        _mm_and_si128(gt, _mm_set1_epi32(d->func & 4 ? -1 : 0)));
+}
+
 AVX2 static int depth_avx2(const struct hgl_depth_args *d, int x0, int n, uint8_t *cov,
                            uint32_t *zrow)
 {
-    const __m256d za = _mm256_set1_pd(d->za), rz = _mm256_set1_pd(d->rz),
-                  sc = _mm256_set1_pd(d->scale), of = _mm256_set1_pd(d->offset),
-                  to = _mm256_set1_pd(d->toffset), dm = _mm256_set1_pd(d->dmax),
-                  half = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd(), onep = _mm256_set1_pd(1.0);
+    const __m256d za = _mm256_set1_pd(d->za);
     const __m256d step = _mm256_setr_pd(0.5, 1.5, 2.5, 3.5);
-    const __m128i maxv = _mm_set1_epi32((int)d->max), bias = _mm_set1_epi32((int)0x80000000u);
-    const __m128i fl = _mm_set1_epi32(d->func & 1 ? -1 : 0), fe = _mm_set1_epi32(d->func & 2 ? -1 : 0),
-                  fg = _mm_set1_epi32(d->func & 4 ? -1 : 0);
     const __m128i one = _mm_set1_epi32(1);
     int pass = 0, i = 0;
     for (; i + 4 <= n; i += 4) {
@@ -88,18 +111,9 @@ AVX2 static int depth_avx2(const struct hgl_depth_args *d, int x0, int n, uint8_
             continue;
         const int x = x0 + i;
         const __m256d px = _mm256_add_pd(_mm256_set1_pd((double)x), step);
-        const __m256d v = _mm256_add_pd(
-            _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(za, px), rz), sc), of), to);
-        const __m128i t = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(v, dm), half));
-        const __m128i gt0 = mask32(_mm256_cmp_pd(v, zero, _CMP_GT_OQ));
-        const __m128i ge1 = mask32(_mm256_cmp_pd(v, onep, _CMP_GE_OQ));
-        const __m128i z = _mm_blendv_epi8(_mm_and_si128(t, gt0), maxv, ge1);
+        const __m128i z = depth_values4(d, _mm256_mul_pd(za, px), d->rz);
         const __m128i stored = _mm_loadu_si128((const __m128i *)(zrow + x));
-        const __m128i zs = _mm_xor_si128(z, bias), ss = _mm_xor_si128(stored, bias);
-        const __m128i lt = _mm_cmpgt_epi32(ss, zs), eq = _mm_cmpeq_epi32(zs, ss),
-                      gt = _mm_cmpgt_epi32(zs, ss);
-        const __m128i ok = _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, fl), _mm_and_si128(eq, fe)),
-                                        _mm_and_si128(gt, fg));
+        const __m128i ok = depth_pass4(d, z, stored);
         const __m128i cm = _mm_cmpeq_epi32(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(c4)), one);
         const __m128i keep = _mm_and_si128(ok, cm);
         const int m = _mm_movemask_ps(_mm_castsi128_ps(keep));
@@ -316,10 +330,11 @@ AVX2 static inline int extreme8(__m256i v, bool max)
 
 /* GL_LINEAR's lattice in a level for eight (s, t), as hgl_ftex_sample has
  * it: the texel below (u - 1/2, v - 1/2), column i0 and row j0 (jm
- * wrapped), and the fractions al and be. */
+ * wrapped), and the four texels' weights from the fractions al and be
+ * (w[0] .. w[3]: 00, 10, 01, 11). */
 struct ftex_lattice {
     __m256i i0, j0, jm;
-    __m256 al, be;
+    __m256 w[4];
 };
 
 AVX2 __attribute__((always_inline)) static inline void
@@ -333,8 +348,13 @@ ftex_lattice(const struct hgl_teximage *im, __m256 s, __m256 t, struct ftex_latt
     L->i0 = _mm256_cvttps_epi32(fa);
     L->j0 = _mm256_cvttps_epi32(fb);
     L->jm = _mm256_and_si256(L->j0, _mm256_set1_epi32(im->height - 1));
-    L->al = _mm256_sub_ps(a, fa);
-    L->be = _mm256_sub_ps(b, fb);
+    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
+    const __m256 one = _mm256_set1_ps(1.0f);
+    const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
+    L->w[0] = _mm256_mul_ps(nal, nbe);
+    L->w[1] = _mm256_mul_ps(al, nbe);
+    L->w[2] = _mm256_mul_ps(nal, be);
+    L->w[3] = _mm256_mul_ps(al, be);
 }
 
 /* The offsets in the level of the lattice's four texels: columns i0 and
@@ -423,16 +443,12 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
             out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
         return;
     }
-    const __m256 one = _mm256_set1_ps(1.0f);
     struct ftex_lattice L;
     ftex_lattice(im, s, t, &L);
-    const __m256 al = L.al, be = L.be;
     __m256i g[4];
     ftex_texels4(im, full, &L, g);
     const __m256i g00 = g[0], g10 = g[1], g01 = g[2], g11 = g[3];
-    const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
-    const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
-    const __m256 w01 = _mm256_mul_ps(nal, be), w11 = _mm256_mul_ps(al, be);
+    const __m256 w00 = L.w[0], w10 = L.w[1], w01 = L.w[2], w11 = L.w[3];
     for (int k = 0; k < 4; k++) {
         const __m256 t00 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g00, 8 * k), m8));
         const __m256 t10 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g10, 8 * k), m8));
@@ -454,18 +470,14 @@ ftex_lin_pixels(const struct hgl_teximage *im, __m256 s, __m256 t, unsigned few,
 {
     struct ftex_lattice L;
     ftex_lattice(im, s, t, &L);
-    const __m256 one = _mm256_set1_ps(1.0f);
-    const __m256 nal = _mm256_sub_ps(one, L.al), nbe = _mm256_sub_ps(one, L.be);
     __m256i at[4];
     ftex_lattice_at(im, &L, at);
     int ix[4][8];
     float w[4][8];
     for (int k = 0; k < 4; k++)
         _mm256_storeu_si256((__m256i *)(void *)ix[k], at[k]);
-    _mm256_storeu_ps(w[0], _mm256_mul_ps(nal, nbe));
-    _mm256_storeu_ps(w[1], _mm256_mul_ps(L.al, nbe));
-    _mm256_storeu_ps(w[2], _mm256_mul_ps(nal, L.be));
-    _mm256_storeu_ps(w[3], _mm256_mul_ps(L.al, L.be));
+    for (int k = 0; k < 4; k++)
+        _mm256_storeu_ps(w[k], L.w[k]);
     const int *tx = (const int *)(const void *)im->texels;
     for (unsigned q = few; q; q &= q - 1) {
         const int j = __builtin_ctz(q);
@@ -786,9 +798,6 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         pass[j] = 0;
     if (!any)
         return true;
-    const __m128i maxv = _mm_set1_epi32((int)d->max), bias = _mm_set1_epi32((int)0x80000000u);
-    const __m128i fl = _mm_set1_epi32(d->func & 1 ? -1 : 0), fe = _mm_set1_epi32(d->func & 2 ? -1 : 0),
-                  fg = _mm_set1_epi32(d->func & 4 ? -1 : 0);
     for (int j = 0; j < b->h; j++) {
         unsigned row = rows[j];
         if (!row)
@@ -803,23 +812,9 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         for (int h = 0; h < halves; h++) {
             if (!(row >> (4 * h) & 15u))
                 continue;
-            const __m256d v = _mm256_add_pd(
-                _mm256_add_pd(
-                    _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->z[0]), px[h]), _mm256_set1_pd(rz)),
-                                  _mm256_set1_pd(d->scale)),
-                    _mm256_set1_pd(d->offset)),
-                _mm256_set1_pd(d->toffset));
-            const __m128i t = _mm256_cvttpd_epi32(
-                _mm256_add_pd(_mm256_mul_pd(v, _mm256_set1_pd(d->dmax)), _mm256_set1_pd(0.5)));
-            const __m128i gt0 = mask32(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_GT_OQ));
-            const __m128i ge1 = mask32(_mm256_cmp_pd(v, _mm256_set1_pd(1.0), _CMP_GE_OQ));
-            const __m128i z = _mm_blendv_epi8(_mm_and_si128(t, gt0), maxv, ge1);
+            const __m128i z = depth_values4(d, _mm256_mul_pd(_mm256_set1_pd(b->z[0]), px[h]), rz);
             const int n = b->w - 4 * h < 4 ? b->w - 4 * h : 4;
-            const __m128i zs = _mm_xor_si128(z, bias), ss = _mm_xor_si128(tiny_load(zrow + 4 * h, n), bias);
-            const __m128i lt = _mm_cmpgt_epi32(ss, zs), eq = _mm_cmpeq_epi32(zs, ss),
-                          gt = _mm_cmpgt_epi32(zs, ss);
-            const __m128i m = _mm_or_si128(_mm_or_si128(_mm_and_si128(lt, fl), _mm_and_si128(eq, fe)),
-                                           _mm_and_si128(gt, fg));
+            const __m128i m = depth_pass4(d, z, tiny_load(zrow + 4 * h, n));
             ok |= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)) << (4 * h);
             _mm_storeu_si128((__m128i *)(void *)(zv + 4 * h), z);
         }

@@ -308,7 +308,6 @@ struct hgl_raster_plan {
     const struct hgl_kernels *k;
     unsigned variant;   /* the pixel loop's variant but for its smooth bit */
     bool depth;         /* the depth test on, with a depth buffer */
-    bool tex, ops;      /* texturing; per-fragment operations after it */
     bool less_equal;    /* the depth test LESS or LEQUAL */
     bool hiz;           /* the tiles' depth bounds in use (for a part not too small) */
     bool lower;         /* ... and lowered by a tile a triangle covers whole */

@@ -295,22 +295,29 @@ bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *
     return setup_edges(st, tri);
 }
 
-/* The rest of hgl_setup_box, from the folded vertices tri->v and the box:
- * the edge functions, the determinant, the facing and culling. */
-/* The band of doubt of each edge: its double value differs from the exact
- * one by at most ~5 ulps of M = Ax |px| + Ay |py| + Az, the sums of the
- * magnitudes of its products (mag, cross3_mag's); 1e-15 M (8 ulps) at the
- * box's far corner bounds that.  Inside the band the pixel loop decides
- * exactly. */
-static void set_bands(struct hgl_tri_setup *tri, const double mag[3][3])
+/* The end of setup_edges, with the edges in tri->e and their products'
+ * magnitudes mag (cross3_mag's): the determinant det, the facing and
+ * culling (false when culled), and the band of doubt of each edge.  Its
+ * double value differs from the exact one by at most ~5 ulps of M = Ax |px|
+ * + Ay |py| + Az, the sums of the magnitudes of its products; 1e-15 M (8
+ * ulps) at the box's far corner bounds that.  Inside the band the pixel
+ * loop decides exactly. */
+static bool edges_kept(const struct hgl_raster_state *st, struct hgl_tri_setup *tri, double det,
+                       const double mag[3][3])
 {
+    tri->det = det;
+    if (!facing_kept(st, tri))
+        return false;
     const double bx = tri->box.x1 + 0.5, by = tri->box.y1 + 0.5;
     for (int i = 0; i < 3; i++) {
         const double *m = mag[i];
         tri->band[i] = 1e-15 * (m[0] * bx + m[1] * by + m[2]) + 1e-300;
     }
+    return true;
 }
 
+/* The rest of hgl_setup_box, from the folded vertices tri->v and the box:
+ * the edge functions, the determinant, the facing and culling, the bands. */
 static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
 {
     double (*V)[3] = tri->v;
@@ -334,11 +341,7 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
         if ((det > 0.0) != (sign > 0) || det == 0.0)
             det = sign * (dbound > DBL_MIN ? dbound : DBL_MIN); /* the sign that is right */
     }
-    tri->det = det;
-    if (!facing_kept(st, tri))
-        return false;
-    set_bands(tri, (const double(*)[3])mag);
-    return true;
+    return edges_kept(st, tri, det, (const double(*)[3])mag);
 }
 
 #if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
@@ -530,13 +533,19 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
 }
 #endif
 
-bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
-                        struct hgl_tri_setup *tri)
+/* A drawn lane of q: its folded vertices and box into tri. */
+static void quad_lane(const struct hgl_box_quad *q, int lane, struct hgl_tri_setup *tri)
 {
     for (int i = 0; i < 3; i++)
         for (int k = 0; k < 3; k++)
             tri->v[i][k] = q->v[i][k][lane];
     tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
+}
+
+bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
+                        struct hgl_tri_setup *tri)
+{
+    quad_lane(q, lane, tri);
     if (!(q->edges >> lane & 1u))
         return setup_edges(st, tri);
     double mag[3][3];
@@ -545,11 +554,7 @@ bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_
             tri->e[i][k] = q->e[i][k][lane];
             mag[i][k] = q->mag[i][k][lane];
         }
-    tri->det = q->det[lane];
-    if (!facing_kept(st, tri))
-        return false;
-    set_bands(tri, (const double(*)[3])mag);
-    return true;
+    return edges_kept(st, tri, q->det[lane], (const double(*)[3])mag);
 }
 
 /* glPolygonOffset: factor * max(|dz/dx|, |dz/dy|) + r * units, with the
@@ -634,12 +639,10 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
 bool hgl_setup_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
                     struct hgl_tri_setup *tri)
 {
+    quad_lane(q, lane, tri);
     for (int i = 0; i < 3; i++)
-        for (int k = 0; k < 3; k++) {
-            tri->v[i][k] = q->v[i][k][lane];
+        for (int k = 0; k < 3; k++)
             tri->e[i][k] = q->es[i][k][lane];
-        }
-    tri->box = (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]};
     tri->det = q->det[lane];
     if (!facing_kept(st, tri))
         return false;

@@ -295,6 +295,24 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
     }
 }
 
+/* A small triangle's rows are mostly each a cache line or two of the depth
+ * and color buffers, not yet in cache: ask for all of them in r (not
+ * empty) at once, so that their misses overlap instead of coming row by
+ * row (the depth buffer's where depth). */
+static inline void prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_rect r, bool depth)
+{
+    for (int y = r.y0; y < r.y1; y++) {
+        const size_t a = (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        const size_t b = a + (size_t)(r.x1 - r.x0 - 1);
+        if (depth) {
+            __builtin_prefetch(fb->depth + a, 1);
+            __builtin_prefetch(fb->depth + b, 1);
+        }
+        __builtin_prefetch(fb->color + 4 * a, 1);
+        __builtin_prefetch(fb->color + 4 * b, 1);
+    }
+}
+
 /* The float texture stage's arguments for triangle p but the row's. */
 static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl_prepared *p,
                              bool smooth, struct hgl_ftex_args *fa)
@@ -380,21 +398,9 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
         }
     }
 
-    /* A small triangle's rows are mostly each a cache line or two of the
-     * depth and color buffers, not yet in cache: ask for all of them at
-     * once, so that their misses overlap instead of coming row by row. */
     const int px0 = t->x0, px1 = t->x1, py0 = t->y0, py1 = t->y1;
     if (py1 - py0 <= 16 && px1 - px0 <= 32)
-        for (int y = py0; y < py1; y++) {
-            const size_t a = (size_t)y * (size_t)fb->width + (size_t)px0;
-            const size_t b = a + (size_t)(px1 - px0 - 1);
-            if (depth) {
-                __builtin_prefetch(fb->depth + a, 1);
-                __builtin_prefetch(fb->depth + b, 1);
-            }
-            __builtin_prefetch(fb->color + 4 * a, 1);
-            __builtin_prefetch(fb->color + 4 * b, 1);
-        }
+        prefetch_rows(fb, (struct hgl_rect){px0, py0, px1, py1}, depth);
     struct span_cache cache = {.seg = -1};
     for (int y = py0; y < py1; y++) {
         const double py = y + 0.5;
@@ -840,8 +846,6 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
     pl->depth = depth;
-    pl->tex = tex;
-    pl->ops = ops;
     /* raster_fns' index: depth * 8 + smooth * 4 + texture * 2 + ops */
     pl->variant = (depth ? 8u : 0u) + (tex ? 2u : 0u) + (ops ? 1u : 0u);
     pl->less_equal = st->depth_func == HGL_DEPTH_LESS || st->depth_func == HGL_DEPTH_LEQUAL;
@@ -907,16 +911,10 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
-    /* (textured, the rows' lines of the depth and color buffers asked for
-     * at once, as the pixel loop asks for them: the texture stage between
-     * the depth and the color writes would wait for them row by row) */
-    for (int y = r.y0; pl->tiny_tex && y < r.y1; y++) {
-        const size_t a0 = (size_t)y * stride + (size_t)r.x0, a1 = a0 + (size_t)(b.w - 1);
-        __builtin_prefetch(fb->depth + a0, 1);
-        __builtin_prefetch(fb->depth + a1, 1);
-        __builtin_prefetch(fb->color + 4 * a0, 1);
-        __builtin_prefetch(fb->color + 4 * a1, 1);
-    }
+    /* (textured, as the pixel loop does: the texture stage between the
+     * depth and the color writes would wait for the lines row by row) */
+    if (pl->tiny_tex)
+        prefetch_rows(fb, r, true);
     if (!pl->tiny_tex) {
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
