@@ -483,12 +483,25 @@ struct gather_job {
     const double *nm;   /* with lighting, the normal matrix (hgl_normal_matrix); else NULL */
 };
 
+/* Elements lo .. hi - 1 of g that repeat an earlier index: copied from its
+ * first use (made and lit by now). */
+static void copy_repeats(const struct gather_job *g, size_t lo, size_t hi)
+{
+    struct hgl_vertex *verts = g->ctx->verts;
+    for (size_t k = lo; k < hi; k++) {
+        const size_t i = draw_element(g->indices, g->itype, g->first, k);
+        if (g->slot[i] != k)
+            verts[k] = verts[g->slot[i]];
+    }
+}
+
 /* Thread index of count gathers its share of the elements into ctx->verts.
  * With the vertex cache (slot) an index's first use is made and its repeats
  * copied from it.  Alone, the thread fills in the slots as it goes and copies
- * the repeats of each window of GATHER_WINDOW elements after it; in company, the slots were all filled in beforehand
- * (so they are only read), the first uses are made, and after a barrier each
- * thread copies the repeats of its share, whose first uses may be anyone's. */
+ * the repeats of each window of GATHER_WINDOW elements after it; in company,
+ * the slots were all filled in beforehand (so they are only read), the first
+ * uses are made, and after a barrier each thread copies the repeats of its
+ * share, whose first uses may be anyone's. */
 static void gather_job(void *arg, int index, int count)
 {
     const struct gather_job *g = arg;
@@ -536,27 +549,20 @@ static void gather_job(void *arg, int index, int count)
                 hgl_finish_vertex(ctx, v); /* (unlit: the color copied) */
             }
         }
-        if (!slot || count > 1)
+        const bool last = w1 == hi;
+        if (!last && (!slot || count > 1))
             continue;
+        /* (the group's last few, one by one: the same colors) */
         for (int q = 0; q < ng; q++)
             hgl_light_with(ctx, &light, g->nm, &prep, group[q]);
         ng = 0;
-        for (size_t k = w0; k < w1; k++) {
-            const size_t i = draw_element(indices, itype, first, k);
-            if (slot[i] != k)
-                ctx->verts[k] = ctx->verts[slot[i]];
-        }
+        if (slot && count == 1)
+            copy_repeats(g, w0, w1);
     }
-    for (int q = 0; q < ng; q++)
-        hgl_light_with(ctx, &light, g->nm, &prep, group[q]);
     if (!slot || count == 1)
         return;
     hgl_pool_barrier(ctx->pool);
-    for (size_t k = lo; k < hi; k++) {
-        size_t i = draw_element(indices, itype, first, k);
-        if (slot[i] != k)
-            ctx->verts[k] = ctx->verts[slot[i]];
-    }
+    copy_repeats(g, lo, hi);
 }
 
 /* Independent primitives of a long draw go through in pieces of this many

@@ -313,6 +313,17 @@ static inline void prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_re
     }
 }
 
+/* The color stage's c0, d1 and d2 from triangle p's vertex colors. */
+static inline void color_deltas(const struct hgl_prepared *p, struct hgl_color_args *cc)
+{
+    for (int k = 0; k < 4; k++) {
+        const double a0 = p->color[0][k];
+        cc->c0[k] = a0;
+        cc->d1[k] = p->color[1][k] - a0;
+        cc->d2[k] = p->color[2][k] - a0;
+    }
+}
+
 /* The float texture stage's arguments for triangle p but the row's. */
 static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl_prepared *p,
                              bool smooth, struct hgl_ftex_args *fa)
@@ -390,12 +401,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     if (ck) {
         for (int k = 0; k < 3; k++)
             cc.a[k] = tri->e[k][0];
-        for (int k = 0; k < 4; k++) {
-            const double a0 = t->p->color[0][k];
-            cc.c0[k] = a0;
-            cc.d1[k] = t->p->color[1][k] - a0;
-            cc.d2[k] = t->p->color[2][k] - a0;
-        }
+        color_deltas(t->p, &cc);
     }
 
     const int px0 = t->x0, px1 = t->x1, py0 = t->y0, py1 = t->y1;
@@ -918,12 +924,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     if (!pl->tiny_tex) {
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
-        for (int k = 0; k < 4; k++) {
-            const double a0 = p->color[0][k];
-            cc.c0[k] = a0;
-            cc.d1[k] = p->color[1][k] - a0;
-            cc.d2[k] = p->color[2][k] - a0;
-        }
+        color_deltas(p, &cc);
         return pl->k->tiny(&b, &da, fb->depth, &cc, fb->color, stride, pass);
     }
     /* textured: the coverage and depth of the box, then the texture stage
