@@ -467,6 +467,26 @@ static inline void gather_element(const struct hgl_context *ctx, const struct st
                                                  : ctx->current_edge_flag) != GL_FALSE;
 }
 
+/* Ask the cache for the lines element i of the enabled arrays starts and
+ * ends in (a gather's elements are scattered through the arrays: a mesh's
+ * indices jump, and the frame in between has pushed the arrays out). */
+HGL_PREFETCHES void prefetch_element(const struct hgl_context *ctx, const struct strides *s,
+                                    size_t i)
+{
+    const struct hgl_array *a[4] = {&ctx->vertex_array, &ctx->color_array, &ctx->texcoord_array,
+                                    &ctx->normal_array};
+    const size_t stride[4] = {s->pos, s->color, s->tex, s->normal};
+    for (int k = 0; k < 4; k++)
+        if (a[k]->enabled && a[k]->ptr) {
+            const char *p = element_at(a[k], stride[k], i);
+            __builtin_prefetch(p);
+            __builtin_prefetch(p + (size_t)a[k]->size * type_size(a[k]->type) - 1);
+        }
+}
+
+/* How many elements ahead a gather asks for them. */
+#define GATHER_AHEAD 16
+
 /* Fewer elements are gathered on the calling thread alone. */
 #define GATHER_PARALLEL_MIN 1024
 
@@ -528,6 +548,8 @@ static void gather_job(void *arg, int index, int count)
     for (size_t w0 = lo; w0 < hi; w0 += GATHER_WINDOW) {
         const size_t w1 = hi - w0 < GATHER_WINDOW ? hi : w0 + GATHER_WINDOW;
         for (size_t k = w0; k < w1; k++) {
+            if (k + GATHER_AHEAD < hi)
+                prefetch_element(ctx, &g->st, draw_element(indices, itype, first, k + GATHER_AHEAD));
             size_t i = draw_element(indices, itype, first, k);
             struct hgl_vertex *v = &ctx->verts[k];
             if (slot) {

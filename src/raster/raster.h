@@ -329,6 +329,10 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
 extern bool hgl_raster_tiny_on;
 void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
                         struct hgl_rect r);
+/* The prefetch builtin has no effect GCC knows of: a function of prefetches
+ * alone passes for one without effects, and its calls that were not
+ * inlined early are deleted.  Such functions are inlined always. */
+#define HGL_PREFETCHES static inline __attribute__((always_inline))
 
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the

@@ -299,7 +299,7 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
  * and color buffers, not yet in cache: ask for all of them in r (not
  * empty) at once, so that their misses overlap instead of coming row by
  * row (the depth buffer's where depth). */
-static inline void prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_rect r, bool depth)
+HGL_PREFETCHES void prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_rect r, bool depth)
 {
     for (int y = r.y0; y < r.y1; y++) {
         const size_t a = (size_t)y * (size_t)fb->width + (size_t)r.x0;
@@ -917,10 +917,9 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
-    /* (textured, as the pixel loop does: the texture stage between the
-     * depth and the color writes would wait for the lines row by row) */
-    if (pl->tiny_tex)
-        prefetch_rows(fb, r, true);
+    /* (as the pixel loop does when textured; the lines of a box's rows are
+     * apart, and would otherwise be waited for row by row) */
+    prefetch_rows(fb, r, pl->depth);
     if (!pl->tiny_tex) {
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
