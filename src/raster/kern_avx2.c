@@ -744,14 +744,10 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
  * thread's). */
 AVX2 static inline __m128i tiny_load(const uint32_t *z, int w)
 {
-    if (w == 4)
-        return _mm_loadu_si128((const __m128i *)(const void *)z);
-    __m128i v = _mm_cvtsi32_si128((int)z[0]);
-    if (w > 1)
-        v = _mm_insert_epi32(v, (int)z[1], 1);
-    if (w > 2)
-        v = _mm_insert_epi32(v, (int)z[2], 2);
-    return v;
+    /* (masked, the lanes past w 0 and not read: no branch on w, which a
+     * field of small triangles makes as good as random) */
+    const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+    return _mm_maskload_epi32((const int *)(const void *)z, _mm_cmpgt_epi32(_mm_set1_epi32(w), lanes));
 }
 
 /* (a row in one or two vectors of four pixels: half h is columns 4h on;

@@ -104,7 +104,7 @@ struct hgl_ftex_args {
  * pixel (x0 + i, y0 + j) passed.  Only the box's pixels are read or
  * written. */
 #define HGL_TINY_W 8
-#define HGL_TINY_H 4
+#define HGL_TINY_H 8
 struct hgl_tiny_args {
     int x0, y0, w, h;
     const double (*e)[3];
