@@ -441,14 +441,23 @@ static struct tile_span box_tiles(const struct hgl_prepared *p, int tw)
 static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *pos,
                      uint32_t *list, size_t t0)
 {
-    for (size_t k = 0; k < n; k++)
-        for (int y = 0, b = span[k].first; y < span[k].ny; y++, b += tw)
-            for (int x = 0; x < span[k].nx; x++) {
+    for (size_t k = 0; k < n; k++) {
+        const int nx = span[k].nx, ny = span[k].ny;
+        if (nx == 1 && ny == 1) { /* (a small triangle's, mostly) */
+            if (list)
+                list[pos[span[k].first]++] = (uint32_t)(t0 + k);
+            else
+                pos[span[k].first]++;
+            continue;
+        }
+        for (int y = 0, b = span[k].first; y < ny; y++, b += tw)
+            for (int x = 0; x < nx; x++) {
                 if (list)
                     list[pos[b + x]++] = (uint32_t)(t0 + k);
                 else
                     pos[b + x]++;
             }
+    }
 }
 
 /* Set up chunk c of the batch and make its lists: for each tile b with
