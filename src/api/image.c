@@ -37,6 +37,7 @@ GLAPI hgl_status GLAPIENTRY hglWriteColorBuffer(const char *path)
     if (s != HGL_OK)
         return s;
     hgl_flush_to_client(ctx);
+    hgl_resolve(ctx, HGL_PEND_COLOR); /* (the internal buffer is read) */
     const struct hgl_framebuffer *fb = &ctx->fb;
     ptrdiff_t stride = (ptrdiff_t)fb->width * 4;
     /* The framebuffer's last row is the top of the picture. */

@@ -5,7 +5,9 @@
  * hgl renders into its own RGBA8 color buffer and copies it into the
  * client's buffer, converting to the client's format, row length and row
  * order, at glFlush, glFinish and OSMesaGetColorBuffer, as Mesa's Gallium
- * OSMesa does.  Never at OSMesaMakeCurrent or OSMesaDestroyContext: a client
+ * OSMesa does (a tile still pending a deferred clear gives the client the
+ * clear's color without being written itself).  Never at OSMesaMakeCurrent
+ * or OSMesaDestroyContext: a client
  * may free its buffer before either, and hgl must not write to it then.  On
  * binding, the client's buffer is copied in, so pixels that are never drawn
  * keep what the client had there.  Keeping one internal format means the
@@ -13,10 +15,13 @@
  */
 #include "api/api.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <GL/osmesa.h>
+
+#include "raster/pool.h"
 
 struct osmesa_context {
     struct hgl_context gl;
@@ -56,8 +61,8 @@ static uint8_t *client_row(struct hgl_context *ctx, int y)
     return (uint8_t *)ctx->user_buffer + (size_t)r * row_len * (size_t)format_bytes(ctx->format);
 }
 
-/* Copy between the internal buffer and the client's (to_client selects). */
-static void transfer(struct hgl_context *ctx, bool to_client)
+/* The client's buffer into the internal one (binding). */
+static void from_client(struct hgl_context *ctx)
 {
     if (!ctx->user_buffer || !ctx->fb.color)
         return;
@@ -65,34 +70,90 @@ static void transfer(struct hgl_context *ctx, bool to_client)
     format_layout(ctx->format, off);
     int bpp = format_bytes(ctx->format);
     for (int y = 0; y < ctx->fb.height; y++) {
-        uint8_t *u = client_row(ctx, y);
+        const uint8_t *u = client_row(ctx, y);
         uint8_t *c = ctx->fb.color + (size_t)y * (size_t)ctx->fb.width * 4;
         if (ctx->format == OSMESA_RGBA) {
-            if (to_client)
-                memcpy(u, c, (size_t)ctx->fb.width * 4);
-            else
-                memcpy(c, u, (size_t)ctx->fb.width * 4);
+            memcpy(c, u, (size_t)ctx->fb.width * 4);
             continue;
         }
-        for (int x = 0; x < ctx->fb.width; x++, u += bpp, c += 4) {
-            for (int k = 0; k < 4; k++) {
-                if (off[k] < 0) {
-                    if (!to_client)
-                        c[k] = 255;
-                } else if (to_client) {
-                    u[off[k]] = c[k];
-                } else {
-                    c[k] = u[off[k]];
-                }
+        for (int x = 0; x < ctx->fb.width; x++, u += bpp, c += 4)
+            for (int k = 0; k < 4; k++)
+                c[k] = off[k] < 0 ? 255 : u[off[k]];
+    }
+}
+
+/* Framebuffer rows y0 .. y1 - 1 into the client's buffer.  A tile still
+ * pending a color clear holds the clear's color: that is written to the
+ * client's pixels directly, and the tile's own memory is neither written
+ * nor read (it stays pending).  Runs of tiles alike go at once. */
+static void rows_to_client(struct hgl_context *ctx, int y0, int y1)
+{
+    const struct hgl_framebuffer *fb = &ctx->fb;
+    int off[4];
+    format_layout(ctx->format, off);
+    const int bpp = format_bytes(ctx->format);
+    uint8_t clear[4] = {0, 0, 0, 0}; /* (the clear's color as a client pixel) */
+    for (int k = 0; k < 4; k++)
+        if (off[k] >= 0)
+            clear[off[k]] = fb->pend_rgba[k];
+    const bool pend = (fb->pend_any & HGL_PEND_COLOR) != 0;
+    for (int y = y0; y < y1; y++) {
+        uint8_t *u = client_row(ctx, y);
+        const uint8_t *c = fb->color + (size_t)y * (size_t)fb->width * 4;
+        const uint8_t *tile = fb->pending + (size_t)(y / HGL_TILE_H) * (size_t)fb->tiles_x;
+        for (int x0 = 0, x1; x0 < fb->width; x0 = x1) {
+            const bool cleared = pend && (tile[x0 / HGL_TILE_W] & HGL_PEND_COLOR);
+            x1 = x0;
+            do
+                x1 += HGL_TILE_W;
+            while (x1 < fb->width && (pend && (tile[x1 / HGL_TILE_W] & HGL_PEND_COLOR)) == cleared);
+            x1 = x1 < fb->width ? x1 : fb->width;
+            uint8_t *d = u + (size_t)x0 * (size_t)bpp;
+            const size_t n = (size_t)(x1 - x0);
+            if (cleared && bpp == 4) {
+                uint32_t v;
+                memcpy(&v, clear, 4);
+                for (size_t i = 0; i < n; i++)
+                    memcpy(d + 4 * i, &v, 4);
+            } else if (cleared) {
+                for (size_t i = 0; i < n; i++)
+                    memcpy(d + 3 * i, clear, 3);
+            } else if (ctx->format == OSMESA_RGBA) {
+                memcpy(d, c + 4 * (size_t)x0, 4 * n);
+            } else {
+                const uint8_t *s = c + 4 * (size_t)x0;
+                for (size_t i = 0; i < n; i++, d += bpp, s += 4)
+                    for (int k = 0; k < 4; k++)
+                        if (off[k] >= 0)
+                            d[off[k]] = s[k];
             }
         }
     }
 }
 
+/* (thread index of count: its bands of HGL_TILE_H rows) */
+static void to_client_job(void *arg, int index, int count)
+{
+    struct hgl_context *ctx = arg;
+    const int h = ctx->fb.height;
+    for (int y0 = index * HGL_TILE_H; y0 < h; y0 += count * HGL_TILE_H)
+        rows_to_client(ctx, y0, y0 + HGL_TILE_H < h ? y0 + HGL_TILE_H : h);
+}
+
+/* Fewer pixels go to the client on the calling thread alone. */
+#define TO_CLIENT_PARALLEL_MIN 65536
+
 void hgl_flush_to_client(struct hgl_context *ctx)
 {
-    hgl_resolve(ctx, HGL_PEND_COLOR); /* (hglWriteColorBuffer reads the buffer after this) */
-    transfer(ctx, true);
+    if (!ctx->user_buffer || !ctx->fb.color) {
+        hgl_resolve(ctx, HGL_PEND_COLOR);
+        ctx->color_unflushed = false;
+        return;
+    }
+    if ((int64_t)ctx->fb.width * ctx->fb.height >= TO_CLIENT_PARALLEL_MIN)
+        hgl_pool_run(hgl_pool_get(&ctx->pool, &ctx->pool_threads), to_client_job, ctx);
+    else
+        to_client_job(ctx, 0, 1);
     ctx->color_unflushed = false;
 }
 
@@ -193,7 +254,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
     ctx->user_height = height;
     if (!keep) {
         hgl_resolve(ctx, HGL_PEND_COLOR); /* (read in over whatever a clear left to do) */
-        transfer(ctx, false);
+        from_client(ctx);
     }
     ctx->color_unflushed = keep;
     if (!ctx->viewport_set) {

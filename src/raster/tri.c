@@ -903,6 +903,18 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                                      st->depth_write};
 }
 
+/* The coverage bytes of an 8-bit row mask: lanes_of[m][i] = m >> i & 1. */
+#define LANES1(m) {(m) & 1, (m) >> 1 & 1, (m) >> 2 & 1, (m) >> 3 & 1, \
+                   (m) >> 4 & 1, (m) >> 5 & 1, (m) >> 6 & 1, (m) >> 7 & 1}
+#define LANES2(m) LANES1(m), LANES1((m) + 1)
+#define LANES4(m) LANES2(m), LANES2((m) + 2)
+#define LANES8(m) LANES4(m), LANES4((m) + 4)
+#define LANES16(m) LANES8(m), LANES8((m) + 8)
+#define LANES32(m) LANES16(m), LANES16((m) + 16)
+#define LANES64(m) LANES32(m), LANES32((m) + 32)
+static const uint8_t lanes_of[256][8] = {LANES64(0), LANES64(64), LANES64(128), LANES64(192)};
+_Static_assert(HGL_TINY_W == 8, "a tiny box's row is the 8 bits of lanes_of");
+
 /* hgl_raster_planned's part r (not empty) of a small triangle through the
  * tiny stage (and the texture stage after it): false, nothing drawn, when
  * a pixel's coverage is in doubt. */
@@ -943,9 +955,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         fa.rq = p->Q[1] * py + p->Q[2];
         for (int k = 0; k < 3; k++)
             fa.r[k] = tri->e[k][1] * py + tri->e[k][2];
-        uint8_t cov[HGL_TINY_W];
-        for (int i = 0; i < HGL_TINY_W; i++)
-            cov[i] = (uint8_t)(pass[j] >> i & 1u);
+        const uint8_t *cov = lanes_of[pass[j]];
         uint8_t *out = fb->color + 4 * ((size_t)(r.y0 + j) * stride);
         const int n0 = split < r.x1 ? split - r.x0 : b.w;
         if (pass[j] & ((1u << n0) - 1u))

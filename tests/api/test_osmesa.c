@@ -422,6 +422,83 @@ static void test_y_up_and_row_length(void **state)
     }
 }
 
+/* A buffer of several screen tiles, most of them left with the clear
+ * alone: the tiles no drawing touched reach the client as the clear's
+ * color, in every format, row order and row length, with 1, 2 and 3
+ * threads.  The expected pixels come from the rectangles drawn (flat,
+ * pixel-aligned), and glReadPixels must agree with the client's buffer. */
+static void test_client_buffer_over_cleared_tiles(void **state)
+{
+    (void)state;
+    enum { BW = 611, BH = 70, RL = BW + 5 };
+    static const int rects[3][4] = {{3, 2, 40, 9}, {0, 40, BW, 43}, {500, 0, 503, BH}};
+    static const char *threads[3] = {"1", "2", "3"};
+    static uint8_t rgba[BW * BH * 4];
+    for (int th = 0; th < 3; th++) {
+        setenv("HGL_NUM_THREADS", threads[th], 1);
+        for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++)
+            for (int y_up = 0; y_up <= 1; y_up++) {
+                const int bpp = (int)strlen(formats[i].order);
+                const size_t size = (size_t)RL * BH * (size_t)bpp;
+                unsigned char *buf = malloc(size);
+                assert_non_null(buf);
+                memset(buf, 0xEE, size);
+                OSMesaContext c = OSMesaCreateContextExt(formats[i].format, 16, 0, 0, NULL);
+                assert_non_null(c);
+                assert_int_equal(OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, BW, BH), GL_TRUE);
+                OSMesaPixelStore(OSMESA_ROW_LENGTH, RL);
+                OSMesaPixelStore(OSMESA_Y_UP, y_up);
+                ortho_window(BW, BH);
+                for (int frame = 0; frame < 2; frame++) {
+                    /* frame 1: another clear and nothing drawn */
+                    const uint8_t *back = frame ? fg : bg;
+                    glClearColor(back[0] / 255.0f, back[1] / 255.0f, back[2] / 255.0f,
+                                 back[3] / 255.0f);
+                    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                    glColor4ub(fg[0], fg[1], fg[2], fg[3]);
+                    for (int k = 0; k < 3 && !frame; k++)
+                        rect(rects[k][0], rects[k][1], rects[k][2], rects[k][3], 0.0);
+                    glFinish();
+                    read_rgba(BW, BH, rgba);
+                    ASSERT_GL_OK();
+                    for (int row = 0; row < BH; row++) {
+                        const int y = y_up ? row : BH - 1 - row;
+                        for (int x = 0; x < RL; x++) {
+                            const unsigned char *px = buf + ((size_t)row * RL + (size_t)x) * (size_t)bpp;
+                            if (x >= BW) {
+                                for (int k = 0; k < bpp; k++)
+                                    CHECK_MSG(px[k] == 0xEE, "%s: padding (%d, row %d) written",
+                                              formats[i].order, x, row);
+                                continue;
+                            }
+                            bool in = false;
+                            for (int k = 0; k < 3 && !frame; k++)
+                                in |= x >= rects[k][0] && x < rects[k][2] && y >= rects[k][1] &&
+                                      y < rects[k][3];
+                            const uint8_t *want = in ? fg : back;
+                            for (int ch = 0; ch < 4; ch++) {
+                                const int off = channel_offset(formats[i].order, "RGBA"[ch]);
+                                if (off < 0)
+                                    continue;
+                                CHECK_MSG(px[off] == want[ch],
+                                          "threads %s, %s, y_up %d, frame %d: (%d, %d) channel %c = "
+                                          "%d, want %d",
+                                          threads[th], formats[i].order, y_up, frame, x, y, "RGBA"[ch],
+                                          px[off], want[ch]);
+                                CHECK_MSG(rgba[4 * ((size_t)y * BW + (size_t)x) + (size_t)ch] == px[off],
+                                          "%s: glReadPixels differs from the client's buffer at (%d, %d)",
+                                          formats[i].order, x, y);
+                            }
+                        }
+                    }
+                }
+                OSMesaDestroyContext(c);
+                free(buf);
+            }
+    }
+    unsetenv("HGL_NUM_THREADS");
+}
+
 static void test_get_integerv(void **state)
 {
     (void)state;
@@ -961,6 +1038,7 @@ int main(void)
         cmocka_unit_test(test_release_and_current),
         cmocka_unit_test(test_client_buffer_every_format),
         cmocka_unit_test(test_y_up_and_row_length),
+        cmocka_unit_test(test_client_buffer_over_cleared_tiles),
         cmocka_unit_test(test_get_integerv),
         cmocka_unit_test(test_get_color_buffer),
         cmocka_unit_test(test_undrawn_pixels_keep_client_contents),
