@@ -142,8 +142,9 @@ def main():
         settings.append(("hgl", "default", {}, ["--hint", "default"]))
         settings.append(("hgl", "fastest", {}, ["--hint", "fastest"]))
         if scene in TEXTURED:
-            settings.append(("hgl", "linear", {}, ["--filter", "linear"]))
-            settings.append(("hgl", "nearest", {}, ["--filter", "nearest"]))
+            # (the other filters as a program that sets no hint gets them)
+            settings.append(("hgl", "linear", {}, ["--hint", "default", "--filter", "linear"]))
+            settings.append(("hgl", "nearest", {}, ["--hint", "default", "--filter", "nearest"]))
         settings.append(("llvmpipe", "llvmpipe", {"GALLIUM_DRIVER": "llvmpipe"}, []))
         settings.append(("softpipe", "softpipe", {"GALLIUM_DRIVER": "softpipe"}, []))
         errs = {}
