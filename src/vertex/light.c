@@ -17,6 +17,30 @@
 #include <math.h>
 #include <stdbool.h>
 
+/* The spot and specular exponents are whole numbers mostly (GL takes
+ * 0 .. 128): x^n is then found by squaring, at most seven squarings and
+ * seven products, each rounded once (a relative error under 1.5e-14,
+ * where the color is kept in float, 6e-8), instead of the C library's
+ * pow, a tenth of the bunny's lighting. */
+static inline bool whole_exponent(double y)
+{
+    return y >= 0.0 && y <= 128.0 && y == (double)(int)y;
+}
+
+static double gl_pow(double x, double y)
+{
+    if (!whole_exponent(y))
+        return pow(x, y);
+    double r = 1.0, b = x;
+    for (unsigned n = (unsigned)y; n; n >>= 1) {
+        if (n & 1u)
+            r *= b;
+        if (n > 1u)
+            b *= b;
+    }
+    return r;
+}
+
 static double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -117,7 +141,7 @@ static void light_sum(const struct hgl_lighting *l, const struct hgl_light_prep 
         double spot = 1.0;
         if (li->spot_cutoff != 180.0) {
             double cosang = -dot3(vp, p->sd[j]);
-            spot = cosang >= p->cutoff[j] ? pow(cosang > 0.0 ? cosang : 0.0, li->spot_exponent)
+            spot = cosang >= p->cutoff[j] ? gl_pow(cosang > 0.0 ? cosang : 0.0, li->spot_exponent)
                                           : 0.0;
         }
         double f = att * spot;
@@ -140,7 +164,7 @@ static void light_sum(const struct hgl_lighting *l, const struct hgl_light_prep 
             }
             double nh = dot3(n, h);
             if (nh > 0.0)
-                spec = m->shininess == 0.0 ? 1.0 : pow(nh, m->shininess);
+                spec = m->shininess == 0.0 ? 1.0 : gl_pow(nh, m->shininess);
         }
         for (int k = 0; k < 3; k++)
             c[k] += f * (m->ambient[k] * li->ambient[k] + diff * m->diffuse[k] * li->diffuse[k] +
@@ -196,15 +220,28 @@ AVX2 static inline void normalize3v(__m256d v[3])
 #define LANES(a0, a1, a2, a3) _mm256_setr_pd(a0, a1, a2, a3)
 #define MAT4(f) LANES(m[0]->f, m[1]->f, m[2]->f, m[3]->f)
 
-/* pow(x_j, y_j) in the lanes of mask (the others 0), or 1 where y_j is 0
- * and ones_at_zero. */
+/* gl_pow(x_j, y_j) in the lanes of mask (the others 0), or 1 where y_j is
+ * 0 and ones_at_zero: gl_pow's squarings in the four lanes at once where
+ * they have one whole exponent (x^0 is 1 either way). */
 AVX2 static __m256d pow_lanes(__m256d x, const double y[4], int mask, bool ones_at_zero)
 {
+    if (y[0] == y[1] && y[1] == y[2] && y[2] == y[3] && whole_exponent(y[0])) {
+        __m256d r = _mm256_set1_pd(1.0), b = x;
+        for (unsigned n = (unsigned)y[0]; n; n >>= 1) {
+            if (n & 1u)
+                r = _mm256_mul_pd(r, b);
+            if (n > 1u)
+                b = _mm256_mul_pd(b, b);
+        }
+        const __m256i lanes = _mm256_setr_epi64x(1, 2, 4, 8);
+        const __m256i in = _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(mask), lanes), lanes);
+        return _mm256_and_pd(r, _mm256_castsi256_pd(in));
+    }
     double a[4], r[4] = {0.0, 0.0, 0.0, 0.0};
     _mm256_storeu_pd(a, x);
     for (int j = 0; j < 4; j++)
         if (mask >> j & 1)
-            r[j] = ones_at_zero && y[j] == 0.0 ? 1.0 : pow(a[j], y[j]);
+            r[j] = ones_at_zero && y[j] == 0.0 ? 1.0 : gl_pow(a[j], y[j]);
     return _mm256_loadu_pd(r);
 }
 

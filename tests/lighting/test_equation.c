@@ -389,6 +389,85 @@ static void test_shininess(void **state)
     assert_true(p > 1e-5 && p < 1e-3);
 }
 
+/* Whole exponents (the lighting raises to them by squaring, four lanes at
+ * once where they share one): for every shininess 0 .. 128 and normals
+ * spread over the highlight, the specular sum before clamping is
+ * (n . h)^s in long double to 1e-12 (the few roundings of the squaring,
+ * and h's own, amplified s times), and the four-lane pass gives the
+ * one-by-one bits; a spotlight's whole exponents likewise. */
+static void test_whole_exponents(void **state)
+{
+    (void)state;
+    struct lr_model m;
+    one_light(&m);
+    lr_set4(m.mat[0].spe, 1, 1, 1, 1);
+    lr_set4(m.light[0].pos, 0.3, 0.4, 1.0, 0);
+    uint64_t s = 0x90e5ull;
+    double worst = 0.0;
+    int compared = 0;
+    for (int e = 0; e <= 128; e++)
+        for (int spot = 0; spot <= 1; spot++) {
+            struct lr_model mm = m;
+            if (spot) { /* a spotlight at the origin, its exponent e, shininess 3 */
+                lr_set4(mm.light[0].pos, 0, 0, 0, 1);
+                mm.light[0].dir[0] = mm.light[0].dir[1] = 0.0;
+                mm.light[0].dir[2] = -1.0;
+                mm.light[0].cut = 80.0;
+                mm.light[0].expo = e;
+                mm.mat[0].shin = 3.0;
+            } else {
+                mm.mat[0].shin = e;
+            }
+            struct hgl_lighting h;
+            to_hgl(&mm, &h);
+            struct hgl_light_prep prep;
+            hgl_light_prepare(&h, &prep);
+            const struct hgl_material *mp[4] = {&h.material[0], &h.material[0], &h.material[0],
+                                                &h.material[0]};
+            double V[4][4], n[4][3];
+            for (int j = 0; j < 4; j++) {
+                V[j][0] = lr_uf(&s, -0.5, 0.5);
+                V[j][1] = lr_uf(&s, -0.5, 0.5);
+                V[j][2] = -2.0;
+                V[j][3] = 1.0;
+                /* the normal near the half vector: n . h from about 0.7 to 1 */
+                double d[3];
+                lr_rand_dir(&s, 1.0, d);
+                const double *hv = spot ? (const double[3]){0, 0, 1} : prep.h[0];
+                const double t = lr_uf(&s, 0.0, 0.8);
+                for (int k = 0; k < 3; k++)
+                    n[j][k] = hv[k] + t * d[k];
+                const double l = sqrt(n[j][0] * n[j][0] + n[j][1] * n[j][1] + n[j][2] * n[j][2]);
+                for (int k = 0; k < 3; k++)
+                    n[j][k] /= l;
+            }
+            double s4[4][3], s1[4][3];
+            hgl_light_sums(&h, &prep, 0, mp, (const double(*)[4])V, (const double(*)[3])n, true, s4);
+            hgl_light_sums(&h, &prep, 0, mp, (const double(*)[4])V, (const double(*)[3])n, false, s1);
+            assert_memory_equal(s4, s1, sizeof s4);
+            if (spot)
+                continue; /* (the spot's value needs the light's own vector: compared above) */
+            for (int j = 0; j < 4; j++) {
+                long double nh = 0.0L, ndl = 0.0L;
+                for (int k = 0; k < 3; k++) {
+                    nh += (long double)n[j][k] * (long double)prep.h[0][k];
+                    ndl += (long double)n[j][k] * (long double)prep.p[0][k];
+                }
+                if (!(ndl > 0.0L && nh > 0.0L))
+                    continue;
+                const long double want = e == 0 ? 1.0L : powl(nh, (long double)e);
+                const double err = (double)fabsl((long double)s1[j][0] - want) / (double)want;
+                worst = err > worst ? err : worst;
+                compared++;
+                if (err > 1e-12)
+                    fail_msg("shininess %d, n . h %.17Lg: %.17g, want %.17Lg", e, nh, s1[j][0], want);
+            }
+        }
+    printf("lighting_equation whole exponents: %d sums, worst relative error %.2g\n", compared,
+           worst);
+    assert_true(compared > 129 * 3);
+}
+
 /* f_i = 1 where n (.) VP != 0, (.) the dot product clamped at 0 as in the
  * diffuse term (2.13.1): a light slightly behind the surface gives no
  * specular light even where n . h > 0, and no diffuse; the same light as
@@ -530,6 +609,7 @@ int main(void)
         cmocka_unit_test(test_four),
         cmocka_unit_test(test_spot_edge),
         cmocka_unit_test(test_shininess),
+        cmocka_unit_test(test_whole_exponents),
         cmocka_unit_test(test_f_i),
         cmocka_unit_test(test_attenuation),
         cmocka_unit_test(test_alpha_and_clamp),
