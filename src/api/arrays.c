@@ -290,6 +290,31 @@ static size_t draw_element(const void *indices, GLenum itype, size_t first, size
     return ((const GLuint *)indices)[k];
 }
 
+/* The largest of count indices (count > 0), a loop of its own per type,
+ * which the compiler vectorizes. */
+static size_t max_index(const void *indices, GLenum itype, size_t count)
+{
+    if (itype == GL_UNSIGNED_BYTE) {
+        const GLubyte *p = indices;
+        unsigned m = 0;
+        for (size_t k = 0; k < count; k++)
+            m = p[k] > m ? p[k] : m;
+        return m;
+    }
+    if (itype == GL_UNSIGNED_SHORT) {
+        const GLushort *p = indices;
+        unsigned m = 0;
+        for (size_t k = 0; k < count; k++)
+            m = p[k] > m ? p[k] : m;
+        return m;
+    }
+    const GLuint *p = indices;
+    GLuint m = 0;
+    for (size_t k = 0; k < count; k++)
+        m = p[k] > m ? p[k] : m;
+    return m;
+}
+
 /* While a list is compiled: element i as the commands it stands for
  * (spec 5.4), the arrays read now. */
 static void save_element(struct hgl_context *ctx, size_t i)
@@ -847,10 +872,7 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
     uint32_t *slot = NULL;
     size_t max = 0; /* the largest index (with the cache) */
     if (indices && count >= 64 && count < UINT32_MAX && !ctx->index_array.enabled) {
-        for (size_t k = 0; k < count; k++) {
-            size_t i = draw_element(indices, itype, 0, k);
-            max = i > max ? i : max;
-        }
+        max = max_index(indices, itype, count);
         if (max < 4 * count + 1024) {
             if (max + 1 > ctx->cap_elem_slot) {
                 uint32_t *p = realloc(ctx->elem_slot, (max + 1) * sizeof *p);
