@@ -3,8 +3,10 @@
  * one by one with glArrayElement draw (spec 2.8 defines it so), whatever
  * hgl does to compute a repeated vertex once: a lit, color-material,
  * textured grid mesh whose vertices are each named by up to six triangles,
- * drawn both ways in two contexts (the elements with 1, 2 and 3 threads);
- * images byte-identical, and the material and current state left alike.
+ * drawn both ways in two contexts (the elements with 1, 2 and 3 threads,
+ * and with indices of each type: GL_UNSIGNED_BYTE the triangles of the
+ * first 256 vertices); images byte-identical, and the material and current
+ * state left alike.
  */
 #include "../pixels/pix_util.h"
 
@@ -43,8 +45,21 @@ static void make_mesh(void)
         }
 }
 
-static unsigned char *draw(bool elements, const char *threads, GLenum mode, GLfloat material[4],
-                           GLfloat color[4])
+/* The triangles drawn: those of idx whose indices are all below `below`. */
+static GLuint use[sizeof idx / sizeof idx[0]];
+static int nuse;
+
+static void choose(GLuint below)
+{
+    nuse = 0;
+    for (int t = 0; t < (int)(sizeof idx / sizeof idx[0]); t += 3)
+        if (idx[t] < below && idx[t + 1] < below && idx[t + 2] < below)
+            for (int k = 0; k < 3; k++)
+                use[nuse++] = idx[t + k];
+}
+
+static unsigned char *draw(bool elements, GLenum itype, const char *threads, GLenum mode,
+                           GLfloat material[4], GLfloat color[4])
 {
     setenv("HGL_NUM_THREADS", threads, 1);
     struct pctx *p = pctx_new(S, S, 24, 0);
@@ -76,13 +91,23 @@ static unsigned char *draw(bool elements, const char *threads, GLenum mode, GLfl
     glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
     glTexCoordPointer(2, GL_FLOAT, 0, tex);
     glPolygonMode(GL_FRONT_AND_BACK, mode);
-    const int n = (int)(sizeof idx / sizeof idx[0]);
-    if (elements) {
-        glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, idx);
+    const int n = nuse;
+    if (elements && itype == GL_UNSIGNED_INT) {
+        glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, use);
+    } else if (elements && itype == GL_UNSIGNED_SHORT) {
+        static GLushort u16[sizeof use / sizeof use[0]];
+        for (int k = 0; k < n; k++)
+            u16[k] = (GLushort)use[k];
+        glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_SHORT, u16);
+    } else if (elements) {
+        static GLubyte u8[sizeof use / sizeof use[0]];
+        for (int k = 0; k < n; k++)
+            u8[k] = (GLubyte)use[k];
+        glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_BYTE, u8);
     } else {
         glBegin(GL_TRIANGLES);
         for (int k = 0; k < n; k++)
-            glArrayElement((GLint)idx[k]);
+            glArrayElement((GLint)use[k]);
         glEnd();
     }
     assert_no_gl_error();
@@ -103,23 +128,30 @@ static void test_repeated_indices(void **state)
      * elements are gathered and lit by one thread, or shared out. */
     static const GLenum modes[] = {GL_FILL, GL_LINE};
     static const char *const threads[] = {"1", "2", "3"};
-    for (int md = 0; md < 2; md++) {
-        GLfloat mb[4], cb[4];
-        unsigned char *b = draw(false, "1", modes[md], mb, cb);
-        for (int t = 0; t < 3; t++) {
-            GLfloat ma[4], ca[4];
-            unsigned char *a = draw(true, threads[t], modes[md], ma, ca);
-            int lit = 0;
-            for (int i = 0; i < S * S; i++)
-                lit += a[4 * i] | a[4 * i + 1] | a[4 * i + 2] ? 1 : 0;
-            assert_true(lit > (md ? S * S / 8 : S * S / 4));
-            assert_int_equal(memcmp(a, b, S * S * 4), 0);
-            /* color material: both end at the last vertex's color */
-            for (int c = 0; c < 4; c++)
-                assert_true(ma[c] == mb[c]);
-            free(a);
+    static const GLenum types[] = {GL_UNSIGNED_INT, GL_UNSIGNED_SHORT, GL_UNSIGNED_BYTE};
+    for (int ty = 0; ty < 3; ty++) {
+        /* (the largest index is the last vertex's: the vertex cache must
+         * have room for it) */
+        choose(types[ty] == GL_UNSIGNED_BYTE ? 256 : N * N);
+        assert_true(nuse >= 64 * 3);
+        for (int md = 0; md < 2; md++) {
+            GLfloat mb[4], cb[4];
+            unsigned char *b = draw(false, 0, "1", modes[md], mb, cb);
+            for (int t = 0; t < 3; t++) {
+                GLfloat ma[4], ca[4];
+                unsigned char *a = draw(true, types[ty], threads[t], modes[md], ma, ca);
+                int lit = 0;
+                for (int i = 0; i < S * S; i++)
+                    lit += a[4 * i] | a[4 * i + 1] | a[4 * i + 2] ? 1 : 0;
+                assert_true(lit > (md ? S * S / 8 : S * S / 4) / (ty == 2 ? 3 : 1));
+                assert_int_equal(memcmp(a, b, S * S * 4), 0);
+                /* color material: both end at the last vertex's color */
+                for (int c = 0; c < 4; c++)
+                    assert_true(ma[c] == mb[c]);
+                free(a);
+            }
+            free(b);
         }
-        free(b);
     }
 }
 
