@@ -800,7 +800,7 @@ static bool hiz_skip(const struct hgl_raster_state *st, struct hgl_framebuffer *
 
 /* The deferred clears (fb/framebuffer.h) of the buffers in bits written
  * in the tiles r meets. */
-static void resolve_rect(struct hgl_framebuffer *fb, struct hgl_rect r, unsigned bits)
+static inline void resolve_rect(struct hgl_framebuffer *fb, struct hgl_rect r, unsigned bits)
 {
     /* (r is in the framebuffer: no negative coordinates) */
     const unsigned tx0 = (unsigned)r.x0 / HGL_TILE_W, tx1 = (unsigned)(r.x1 - 1) / HGL_TILE_W;
