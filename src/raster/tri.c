@@ -929,9 +929,12 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
-    /* (as the pixel loop does when textured; the lines of a box's rows are
-     * apart, and would otherwise be waited for row by row) */
-    prefetch_rows(fb, r, pl->depth);
+    /* (textured, as the pixel loop does: the texture stage between the
+     * depth and the color writes would wait for the lines row by row.
+     * Untextured, a mesh's next triangle mostly finds them in the cache,
+     * and asking costs more than it saves: bunny 2.4% slower with it) */
+    if (pl->tiny_tex)
+        prefetch_rows(fb, r, pl->depth);
     if (!pl->tiny_tex) {
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
