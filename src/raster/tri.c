@@ -923,8 +923,15 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
 {
     const struct hgl_tri_setup *tri = &p->tri;
     struct hgl_framebuffer *fb = pl->fb;
-    struct hgl_depth_args da = pl->da;
-    da.toffset = tri->depth_offset;
+    /* (the plan's arguments as they are where the triangle's offset is
+     * theirs, 0 without glPolygonOffset: no copy) */
+    const struct hgl_depth_args *dp = &pl->da;
+    struct hgl_depth_args da;
+    if (memcmp(&tri->depth_offset, &pl->da.toffset, sizeof(double)) != 0) {
+        da = pl->da;
+        da.toffset = tri->depth_offset;
+        dp = &da;
+    }
     const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0,
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
     unsigned pass[HGL_TINY_H];
@@ -939,12 +946,12 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
         color_deltas(p, &cc);
-        return pl->k->tiny(&b, &da, fb->depth, &cc, fb->color, stride, pass);
+        return pl->k->tiny(&b, dp, fb->depth, &cc, fb->color, stride, pass);
     }
     /* textured: the coverage and depth of the box, then the texture stage
      * row by row, in the rows' chunks (an aligned group of HGL_CHUNK pixels
      * each), as the pixel loop has them */
-    if (!pl->k->tiny(&b, &da, fb->depth, NULL, NULL, stride, pass))
+    if (!pl->k->tiny(&b, dp, fb->depth, NULL, NULL, stride, pass))
         return false;
     struct hgl_ftex_args fa;
     ftex_args(pl->st, p, p->smooth, &fa);
