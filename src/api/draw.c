@@ -365,6 +365,22 @@ static inline void tri_rverts(const struct draw_job *j, size_t t, size_t t0,
         vs[k] = &rv[i[k]];
 }
 
+/* Ask for the vertices of triangles t .. t + 3 (below t1) where they are
+ * read through an index: a mesh's triangles jump about its vertices,
+ * which were all transformed before the first was set up. */
+HGL_PREFETCHES void prefetch_tris(const struct draw_job *j, size_t t, size_t t1)
+{
+    const struct hgl_rvertex *rv = j->ctx->rverts;
+    for (size_t u = t; u < t + 4 && u < t1; u++) {
+        size_t seq[4];
+        const size_t *i = tri_vertices(j, u, seq);
+        for (int k = 0; k < 3; k++) {
+            __builtin_prefetch(&rv[i[k]]);
+            __builtin_prefetch((const char *)&rv[i[k]] + sizeof rv[0] - 1);
+        }
+    }
+}
+
 /* A chunk's triangles in groups of four from its first (quad: with the
  * boxes of a group found at once, hgl_blinn_quad). */
 struct setup_group {
@@ -385,6 +401,8 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
     } else {
         const int lane = (int)((t - t0) & 3u);
         if (lane == 0) {
+            if (!j->fused)
+                prefetch_tris(j, t + 8, t1); /* (two groups ahead) */
             const size_t n = t1 - t < 4 ? t1 - t : 4;
             const struct hgl_rvertex *tri[4][3];
             for (size_t k = 0; k < n; k++) {
