@@ -430,7 +430,7 @@ static void test_y_up_and_row_length(void **state)
 static void test_client_buffer_over_cleared_tiles(void **state)
 {
     (void)state;
-    enum { BW = 611, BH = 70, RL = BW + 5 };
+    enum { BW = 611, BH = 120, RL = BW + 5 }; /* (more pixels than go to the client on one thread) */
     static const int rects[3][4] = {{3, 2, 40, 9}, {0, 40, BW, 43}, {500, 0, 503, BH}};
     static const char *threads[3] = {"1", "2", "3"};
     static uint8_t rgba[BW * BH * 4];
