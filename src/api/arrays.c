@@ -290,28 +290,22 @@ static size_t draw_element(const void *indices, GLenum itype, size_t first, size
     return ((const GLuint *)indices)[k];
 }
 
-/* The largest of count indices (count > 0), a loop of its own per type,
- * which the compiler vectorizes. */
+/* The largest of count indices: for GL_UNSIGNED_INT, the usual type of a
+ * large mesh, in a loop of its own, which the compiler vectorizes. */
 static size_t max_index(const void *indices, GLenum itype, size_t count)
 {
-    if (itype == GL_UNSIGNED_BYTE) {
-        const GLubyte *p = indices;
-        unsigned m = 0;
+    if (itype == GL_UNSIGNED_INT) {
+        const GLuint *p = indices;
+        GLuint m = 0;
         for (size_t k = 0; k < count; k++)
             m = p[k] > m ? p[k] : m;
         return m;
     }
-    if (itype == GL_UNSIGNED_SHORT) {
-        const GLushort *p = indices;
-        unsigned m = 0;
-        for (size_t k = 0; k < count; k++)
-            m = p[k] > m ? p[k] : m;
-        return m;
+    size_t m = 0;
+    for (size_t k = 0; k < count; k++) {
+        const size_t i = draw_element(indices, itype, 0, k);
+        m = i > m ? i : m;
     }
-    const GLuint *p = indices;
-    GLuint m = 0;
-    for (size_t k = 0; k < count; k++)
-        m = p[k] > m ? p[k] : m;
     return m;
 }
 

@@ -348,19 +348,29 @@ static void test_client_buffer_every_format(void **state)
     }
 }
 
+/* A context of format and depth bits bound to a new w x h buffer (*buf)
+ * of rows rl pixels long, every byte 0xEE. */
+static OSMesaContext bind_padded(GLenum format, GLint depth_bits, int w, int h, int rl,
+                                 unsigned char **buf)
+{
+    const size_t size = (size_t)rl * (size_t)h * (size_t)fmt_bpp(format);
+    *buf = malloc(size);
+    assert_non_null(*buf);
+    memset(*buf, 0xEE, size);
+    OSMesaContext c = OSMesaCreateContextExt(format, depth_bits, 0, 0, NULL);
+    assert_non_null(c);
+    assert_int_equal(OSMesaMakeCurrent(c, *buf, GL_UNSIGNED_BYTE, w, h), GL_TRUE);
+    return c;
+}
+
 static void test_y_up_and_row_length(void **state)
 {
     (void)state;
     for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
         const int rl = W + 3;
         int bpp = (int)strlen(formats[i].order);
-        size_t size = (size_t)rl * H * (size_t)bpp;
-        unsigned char *buf = malloc(size);
-        assert_non_null(buf);
-        memset(buf, 0xEE, size);
-        OSMesaContext c = OSMesaCreateContextExt(formats[i].format, 0, 0, 0, NULL);
-        assert_non_null(c);
-        assert_int_equal(OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, W, H), GL_TRUE);
+        unsigned char *buf;
+        OSMesaContext c = bind_padded(formats[i].format, 0, W, H, rl, &buf);
         GLint v = -1;
         OSMesaGetIntegerv(OSMESA_Y_UP, &v);
         assert_int_equal(v, 1);
@@ -439,13 +449,8 @@ static void test_client_buffer_over_cleared_tiles(void **state)
         for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++)
             for (int y_up = 0; y_up <= 1; y_up++) {
                 const int bpp = (int)strlen(formats[i].order);
-                const size_t size = (size_t)RL * BH * (size_t)bpp;
-                unsigned char *buf = malloc(size);
-                assert_non_null(buf);
-                memset(buf, 0xEE, size);
-                OSMesaContext c = OSMesaCreateContextExt(formats[i].format, 16, 0, 0, NULL);
-                assert_non_null(c);
-                assert_int_equal(OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, BW, BH), GL_TRUE);
+                unsigned char *buf;
+                OSMesaContext c = bind_padded(formats[i].format, 16, BW, BH, RL, &buf);
                 OSMesaPixelStore(OSMESA_ROW_LENGTH, RL);
                 OSMesaPixelStore(OSMESA_Y_UP, y_up);
                 ortho_window(BW, BH);
