@@ -7,8 +7,8 @@
  * order, at glFlush, glFinish and OSMesaGetColorBuffer, as Mesa's Gallium
  * OSMesa does (a tile still pending a deferred clear gives the client the
  * clear's color without being written itself).  Never at OSMesaMakeCurrent
- * or OSMesaDestroyContext: a client
- * may free its buffer before either, and hgl must not write to it then.  On
+ * or OSMesaDestroyContext: a client may free its buffer before either, and
+ * hgl must not write to it then.  On
  * binding, the client's buffer is copied in, so pixels that are never drawn
  * keep what the client had there.  Keeping one internal format means the
  * rasterizer never branches on the client's format.
