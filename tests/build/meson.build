@@ -12,6 +12,8 @@ endforeach
 test('exports', python3,
   args: [files('test_exports.py'), libhgl.get_shared_lib()] + public_headers,
   suite: 'build')
+test('prefetches', python3, args: [files('test_prefetches.py'), libhgl.get_shared_lib()],
+  suite: 'build')
 # In a sanitized build the installed library is instrumented, so the user's
 # program must be built with the same sanitizers.
 san = get_option('b_sanitize')
