@@ -18,7 +18,9 @@ import shutil
 import subprocess
 import sys
 
-WANTED = {"hgl_raster_planned", "raster_body", "gather_job", "prepare"}
+# Each site, by the functions it may end up in (unoptimized, raster_tiny is
+# not inlined into hgl_raster_planned).
+WANTED = [("hgl_raster_planned", "raster_tiny"), ("raster_body",), ("gather_job",), ("prepare",)]
 
 
 def main():
@@ -35,7 +37,7 @@ def main():
         elif fn and re.search(r"\bprefetch", line):
             found[fn] = found.get(fn, 0) + 1
     print("prefetch instructions by function: %s" % sorted(found.items()))
-    missing = sorted(WANTED - set(found))
+    missing = [" or ".join(site) for site in WANTED if not any(f in found for f in site)]
     if missing:
         print("no prefetch left in: %s" % ", ".join(missing))
         return 1
