@@ -936,12 +936,6 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
                                     (const double(*)[3])tri->e, tri->band, tri->zplane};
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
-    /* (textured, as the pixel loop does: the texture stage between the
-     * depth and the color writes would wait for the lines row by row.
-     * Untextured, a mesh's next triangle mostly finds them in the cache,
-     * and asking costs more than it saves: bunny 2.4% slower with it) */
-    if (pl->tiny_tex)
-        prefetch_rows(fb, r, pl->depth);
     if (!pl->tiny_tex) {
         struct hgl_color_args cc;
         cc.inv = edge_sum_inverse(tri);
@@ -950,7 +944,12 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     }
     /* textured: the coverage and depth of the box, then the texture stage
      * row by row, in the rows' chunks (an aligned group of HGL_CHUNK pixels
-     * each), as the pixel loop has them */
+     * each), as the pixel loop has them.  The rows' lines are asked for
+     * first, as the pixel loop does: the texture stage between the depth
+     * and the color writes would wait for them row by row.  (Untextured, a
+     * mesh's next triangle mostly finds them in the cache, and asking cost
+     * more than it saved: bunny 2.4% slower with it.) */
+    prefetch_rows(fb, r, pl->depth);
     if (!pl->k->tiny(&b, dp, fb->depth, NULL, NULL, stride, pass))
         return false;
     struct hgl_ftex_args fa;

@@ -199,8 +199,8 @@ void hgl_light_vertex_prep(const struct hgl_lighting *l, const struct hgl_light_
 
 /* Four vertices in the four lanes of each vector: every operation of
  * light_one in the same order, lane by lane, its branches as masks (a
- * lane's value is the one its own branch would compute); pow lane by lane,
- * the C library's, as light_one calls it. */
+ * lane's value is the one its own branch would compute); gl_pow's
+ * operations as light_one calls it (pow_lanes). */
 AVX2 static inline __m256d dot3v(const __m256d a[3], const __m256d b[3])
 {
     return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a[0], b[0]), _mm256_mul_pd(a[1], b[1])),
