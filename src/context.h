@@ -19,6 +19,7 @@
 #include "fb/framebuffer.h"
 #include "fragment/texture.h"
 #include "prim/assemble.h"
+#include "raster/pool.h"
 #include "raster/raster.h"
 #include "vertex/light.h"
 #include "api/eval.h"
@@ -276,9 +277,17 @@ struct hgl_context {
      * bin_mask_stride, written by that thread alone) */
     uint32_t *bin_start, *bin_pos, *bin_list, *bin_mask;
     size_t bin_mask_stride;
+    uint32_t *bin_order;            /* per thread, BATCH slots: a tile's triangles in order */
     int bin_tiles, bin_threads;     /* the tiles and threads these are allocated for */
+    bool bin_prefetchw;             /* the CPU has PREFETCHW (hgl_cpu_prefetchw) */
     atomic_uint chunk_next;         /* the next chunk for a thread to set up */
-    atomic_uint tile_next;          /* the next tile for a thread to take */
+    /* the next tile of each thread's share of the screen, taken by that
+     * thread first and by the others once theirs are done (one to a cache
+     * line) */
+    struct {
+        atomic_uint next;
+        char pad[60];
+    } tile_next[HGL_POOL_MAX_THREADS];
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -246,12 +246,19 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
  *     and set them up into ctx->batch_prep.  The chunk's triangles then go
  *     into the chunk's own lists, one per screen tile (HGL_TILE_W x
  *     HGL_TILE_H) that a triangle's box meets, in order.
- *  2. After a barrier, the threads take tiles one at a time, each the next
- *     one nobody has taken yet, and draw the tile's triangles in it: the
- *     chunks' lists for that tile, chunk after chunk, so in primitive order.
- *     Which chunks have triangles in a tile each thread notes for the
- *     chunks it set up, in a row of its own (no cache line that two threads
- *     write in turn); a tile's are the rows' union.
+ *  2. After a barrier, the threads take tiles one at a time and draw the
+ *     tile's triangles in it: the chunks' lists for that tile, chunk after
+ *     chunk, so in primitive order.  Each thread has a share of the tiles,
+ *     the same in every batch, and takes the next one nobody has taken yet
+ *     of its own share first, then of the others': so a tile's pixels stay
+ *     in one thread's cache from batch to batch, where the threads run on
+ *     cores that do not share one.  Which chunks have triangles in a tile
+ *     each thread notes for the chunks it set up, in a row of its own (no
+ *     cache line that two threads write in turn); a tile's are the rows'
+ *     union.
+ *     The set-ups a thread draws were mostly made by the others: it asks
+ *     for them PREP_AHEAD triangles ahead, and in step 1 asks for the slots
+ *     it is about to write as for writing.
  * A thread that is slowed down (by the machine, or by a tile full of work)
  * takes fewer chunks and tiles; the others take more.
  * So every triangle is set up once, by one thread, and every pixel is
@@ -261,6 +268,7 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 #define SETUP_CHUNK 128           /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */
+#define PREP_AHEAD 4              /* a tile's triangles asked for ahead of drawing */
 
 struct draw_job {
     struct hgl_context *ctx;
@@ -379,6 +387,40 @@ HGL_PREFETCHES void prefetch_tris(const struct draw_job *j, size_t t, size_t t1)
             __builtin_prefetch((const char *)&rv[i[k]] + sizeof rv[0] - 1);
         }
     }
+}
+
+/* The prepared triangle p, every cache line of it: another thread may
+ * have set it up, so that it is in that thread's cache, not this one's. */
+HGL_PREFETCHES void prefetch_prepared(const struct hgl_prepared *p)
+{
+    for (size_t o = 0; o < sizeof *p; o += 64)
+        __builtin_prefetch((const char *)p + o);
+    __builtin_prefetch((const char *)p + sizeof *p - 1);
+}
+
+/* Ask for the line at a to be written (w: with PREFETCHW, which this CPU
+ * has; else only to be read). */
+HGL_PREFETCHES void prefetch_write(char *a, bool w)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    if (w)
+        __asm__ volatile("prefetchw %0" ::"m"(*a));
+    else
+        __builtin_prefetch(a);
+#else
+    (void)w;
+    __builtin_prefetch(a, 1);
+#endif
+}
+
+/* The same for slot p, to be written: the thread that drew it last may be
+ * another, and until this one holds its lines its stores wait, and with
+ * them the loads that they cannot answer. */
+HGL_PREFETCHES void prefetch_prepared_w(struct hgl_prepared *p, bool w)
+{
+    for (size_t o = 0; o < sizeof *p; o += 64)
+        prefetch_write((char *)p + o, w);
+    prefetch_write((char *)p + sizeof *p - 1, w);
 }
 
 /* A chunk's triangles in groups of four from its first (quad: with the
@@ -500,6 +542,8 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
     struct setup_group g = {.quad = hgl_box_quad_ok()};
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
+        if (t0 + kept + PREP_AHEAD < t1)
+            prefetch_prepared_w(p + PREP_AHEAD, ctx->bin_prefetchw);
         if (!prepare(j, t, t0, t1, made, &g, p))
             continue;
         struct tile_span *s = &span[kept++];
@@ -562,22 +606,35 @@ static void raster_job(void *arg, int index, int count)
         bin_chunk(j, c, mask);
     }
     hgl_pool_barrier(ctx->pool);
-    /* 2: the tiles, each to the first thread free to take it */
-    for (;;) {
-        const unsigned b = atomic_fetch_add_explicit(&ctx->tile_next, 1u, memory_order_relaxed);
-        if (b >= (unsigned)nt)
-            break;
+    /* 2: the tiles, each to the first thread free to take it, its own share first */
+    uint32_t *order = ctx->bin_order + (size_t)index * BATCH; /* (the tile's triangles) */
+    for (int share = index, left = count; left > 0;) {
+        size_t lo, hi;
+        hgl_pool_range((size_t)nt, share, count, &lo, &hi);
+        const unsigned b = (unsigned)lo + atomic_fetch_add_explicit(&ctx->tile_next[share].next, 1u,
+                                                                    memory_order_relaxed);
+        if (b >= hi) {
+            share = share + 1 < count ? share + 1 : 0;
+            left--;
+            continue;
+        }
         const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
         const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
         uint32_t m = 0; /* (the chunks with triangles here) */
         for (int i = 0; i < count; i++)
             m |= ctx->bin_mask[(size_t)i * ctx->bin_mask_stride + b];
+        size_t n = 0;
         for (; m; m &= m - 1) {
             const size_t c = (size_t)__builtin_ctz(m);
             const uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
             const uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
             for (uint32_t e = start[b]; e < start[b + 1]; e++)
-                hgl_raster_planned(&plan, &ctx->batch_prep[list[e]], r);
+                order[n++] = list[e];
+        }
+        for (size_t k = 0; k < n; k++) {
+            if (k + PREP_AHEAD < n)
+                prefetch_prepared(&ctx->batch_prep[order[k + PREP_AHEAD]]);
+            hgl_raster_planned(&plan, &ctx->batch_prep[order[k]], r);
         }
     }
 }
@@ -622,7 +679,9 @@ void hgl_free_bins(struct hgl_context *ctx)
     free(ctx->bin_pos);
     free(ctx->bin_list);
     free(ctx->bin_mask);
+    free(ctx->bin_order);
     ctx->batch_prep = NULL;
+    ctx->bin_order = NULL;
     ctx->bin_start = ctx->bin_pos = ctx->bin_list = NULL;
     ctx->bin_mask = NULL;
     ctx->bin_tiles = ctx->bin_threads = 0;
@@ -647,10 +706,12 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     const int threads = ctx->pool_threads > 1 ? ctx->pool_threads : 1;
     ctx->bin_mask =
         aligned_alloc(64, (size_t)threads * ctx->bin_mask_stride * sizeof *ctx->bin_mask);
+    ctx->bin_order = malloc((size_t)threads * BATCH * sizeof *ctx->bin_order);
     ctx->bin_tiles = nt;
     ctx->bin_threads = threads;
+    ctx->bin_prefetchw = hgl_cpu_prefetchw();
     if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list &&
-        ctx->bin_mask)
+        ctx->bin_mask && ctx->bin_order)
         return true;
     hgl_free_bins(ctx);
     return false;
@@ -664,7 +725,8 @@ static bool bins_for_run(struct hgl_context *ctx)
     if (nt <= 0 || !bins_ready(ctx, nt))
         return false;
     atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
-    atomic_store_explicit(&ctx->tile_next, 0u, memory_order_relaxed);
+    for (int i = 0; i < ctx->pool_threads && i < HGL_POOL_MAX_THREADS; i++)
+        atomic_store_explicit(&ctx->tile_next[i].next, 0u, memory_order_relaxed);
     return true;
 }
 

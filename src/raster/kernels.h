@@ -147,4 +147,7 @@ const struct hgl_kernels *hgl_kernels(void);
  * tests; not to be called while a draw runs. */
 bool hgl_kernels_force(const char *name);
 
+/* Does this CPU have PREFETCHW (ask for a line to be written)? */
+bool hgl_cpu_prefetchw(void);
+
 #endif

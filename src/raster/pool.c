@@ -42,7 +42,7 @@ static unsigned spin_while(const atomic_uint *v, unsigned x, bool equal)
     return cur;
 }
 
-#define MAX_THREADS 64
+#define MAX_THREADS HGL_POOL_MAX_THREADS
 
 struct hgl_pool {
     int threads;

@@ -10,6 +10,8 @@
 
 struct hgl_pool;
 
+#define HGL_POOL_MAX_THREADS 64 /* threads in a pool, at most */
+
 /* The thread count HGL_NUM_THREADS asks for (1..64), else the number of
  * online processors. */
 int hgl_pool_default_threads(void);

@@ -8,6 +8,9 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
 
 static _Atomic(const struct hgl_kernels *) current;
 static pthread_once_t once = PTHREAD_ONCE_INIT;
@@ -59,4 +62,14 @@ bool hgl_kernels_force(const char *name)
         return false;
     atomic_store_explicit(&current, k, memory_order_release);
     return true;
+}
+
+bool hgl_cpu_prefetchw(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    unsigned a, b, c, d;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) && (c & bit_PRFCHW);
+#else
+    return false;
+#endif
 }

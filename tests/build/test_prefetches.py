@@ -7,9 +7,10 @@ while the library held no prefetch instruction at all, and nothing but a
 benchmark could tell.  This reads the library's code (objdump) and checks
 that each function that asks the cache ahead holds prefetch instructions:
 the tiny stage and the pixel loop (hgl_raster_planned, raster_body), the
-gather of glDrawElements' elements (gather_job) and the set-up's request
-for indexed vertices (prepare).  Elsewhere (another CPU, no objdump) it is
-skipped.
+gather of glDrawElements' elements (gather_job), the set-up's request
+for indexed vertices (prepare), and the threads' requests for the set-ups
+they draw and, as PREFETCHW, for the slots they write (raster_job,
+bin_chunk).  Elsewhere (another CPU, no objdump) it is skipped.
 Usage: test_prefetches.py LIBHGL.so
 """
 import platform
@@ -19,8 +20,12 @@ import subprocess
 import sys
 
 # Each site, by the functions it may end up in (unoptimized, raster_tiny is
-# not inlined into hgl_raster_planned).
-WANTED = [("hgl_raster_planned", "raster_tiny"), ("raster_body",), ("gather_job",), ("prepare",)]
+# not inlined into hgl_raster_planned, nor bin_chunk into raster_job), and
+# the instructions that it asks with.
+ANY, WRITE = r"\bprefetch", r"\bprefetchw\b"
+WANTED = [(("hgl_raster_planned", "raster_tiny"), ANY), (("raster_body",), ANY),
+          (("gather_job",), ANY), (("prepare",), ANY), (("raster_job",), ANY),
+          (("raster_job", "bin_chunk"), WRITE)]
 
 
 def main():
@@ -29,15 +34,19 @@ def main():
         return 77
     out = subprocess.run(["objdump", "-d", "--no-show-raw-insn", sys.argv[1]], check=True,
                          capture_output=True, text=True).stdout
-    found, fn = {}, None
+    found, fn = {}, None  # (function, instruction): count
     for line in out.splitlines():
         m = re.match(r"^[0-9a-f]+ <([^>]+)>:$", line)
         if m:
             fn = m.group(1).split(".")[0]  # (GCC's clones: raster_body.constprop.0)
-        elif fn and re.search(r"\bprefetch", line):
-            found[fn] = found.get(fn, 0) + 1
+            continue
+        m = re.search(r"\b(prefetch[a-z0-9]*)\b", line)
+        if fn and m:
+            found[(fn, m.group(1))] = found.get((fn, m.group(1)), 0) + 1
     print("prefetch instructions by function: %s" % sorted(found.items()))
-    missing = [" or ".join(site) for site in WANTED if not any(f in found for f in site)]
+    missing = [" or ".join(fns) + (" (PREFETCHW)" if insn == WRITE else "")
+               for fns, insn in WANTED
+               if not any(f == fn and re.search(insn, i) for (fn, i) in found for f in fns)]
     if missing:
         print("no prefetch left in: %s" % ", ".join(missing))
         return 1
