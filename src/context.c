@@ -159,6 +159,7 @@ void hgl_context_fini(struct hgl_context *ctx)
     free(ctx->verts);
     free(ctx->elem_slot);
     free(ctx->elem_remap);
+    free(ctx->elem_seen);
     free(ctx->rverts);
     free(ctx->batch_idx);
     hgl_free_bins(ctx);

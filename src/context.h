@@ -258,6 +258,11 @@ struct hgl_context {
     uint32_t *elem_remap;           /* glDrawElements: each element's vertex, then the
                                      * element of each vertex (2 * cap_elem_remap) */
     size_t cap_elem_remap;
+    /* the indices elem_remap was last made from (a copy: the client may
+     * change its array between calls), and the vertices it names */
+    void *elem_seen;
+    size_t cap_elem_seen, elem_seen_bytes, elem_seen_count, elem_seen_nv;
+    GLenum elem_seen_type;
 
     /* Vertex arrays */
     struct hgl_array vertex_array, color_array, texcoord_array, normal_array, edge_flag_array;

@@ -797,6 +797,52 @@ static bool can_source(const struct hgl_context *ctx, enum hgl_prim prim)
     return !ctx->lighting_enabled && hgl_draw_can_index(ctx, prim);
 }
 
+/* Draw through the post-transform cache made from these indices:
+ * ctx->elem_remap holds each element's vertex, then the element of each of
+ * the nv vertices. */
+static void draw_remapped(struct hgl_context *ctx, enum hgl_prim prim, size_t count,
+                          const void *indices, GLenum itype, size_t nv)
+{
+    uint32_t *remap = ctx->elem_remap, *elem = ctx->elem_remap + count;
+    struct strides st;
+    strides_of(ctx, &st);
+    if (can_source(ctx, prim)) {
+        struct element_source src = {ctx, NULL, 0, 0, elem, st};
+        leave_current(ctx, count, indices, itype, 0);
+        hgl_draw_sourced(ctx, prim, element_vertices, plain_arrays(ctx) ? element_plain : NULL,
+                         &src, nv, remap, count);
+        return;
+    }
+    /* lit (can_source refused), each unique vertex once, in parallel */
+    struct gather_job job = {ctx, nv, 0, elem, GL_UNSIGNED_INT, NULL, st, hgl_normal_matrix(ctx)};
+    hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? hgl_pool_get(&ctx->pool, &ctx->pool_threads) : NULL,
+                 gather_job, &job);
+    leave_current(ctx, count, indices, itype, 0);
+    hgl_draw_indexed(ctx, prim, ctx->verts, nv, remap, count);
+}
+
+/* Room for n gathered vertices in ctx->verts; false without it. */
+static bool verts_for(struct hgl_context *ctx, size_t n)
+{
+    if (n <= ctx->cap_verts)
+        return true;
+    struct hgl_vertex *p = n > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->verts, n * sizeof *p);
+    if (!p)
+        return false;
+    ctx->verts = p;
+    ctx->cap_verts = n;
+    return true;
+}
+
+/* Are these the indices the post-transform cache was last made from? */
+static bool indices_seen(const struct hgl_context *ctx, const void *indices, GLenum itype,
+                         size_t count)
+{
+    return ctx->elem_seen_count == count && count > 0 && ctx->elem_seen_type == itype &&
+           count <= ctx->cap_elem_remap &&
+           memcmp(ctx->elem_seen, indices, ctx->elem_seen_bytes) == 0;
+}
+
 /* The post-transform vertex cache of glDrawElements: each index's vertex
  * made once, in the order of first use, and drawn through remap, so that it
  * is also transformed once.  Without lighting the vertices are made as they
@@ -815,6 +861,7 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
         ctx->elem_remap = p;
         ctx->cap_elem_remap = count;
     }
+    ctx->elem_seen_count = 0; /* (remap is made anew) */
     uint32_t *remap = ctx->elem_remap, *elem = ctx->elem_remap + count;
     size_t nv = 0;
     for (size_t k = 0; k < count; k++) {
@@ -825,21 +872,22 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
         }
         remap[k] = slot[i];
     }
-    struct strides st;
-    strides_of(ctx, &st);
-    if (can_source(ctx, prim)) {
-        struct element_source src = {ctx, NULL, 0, 0, elem, st};
-        leave_current(ctx, count, indices, itype, 0);
-        hgl_draw_sourced(ctx, prim, element_vertices, plain_arrays(ctx) ? element_plain : NULL,
-                         &src, nv, remap, count);
-        return true;
+    const size_t bytes = count * type_size(itype);
+    if (bytes > ctx->cap_elem_seen) {
+        void *p = realloc(ctx->elem_seen, bytes);
+        if (p) {
+            ctx->elem_seen = p;
+            ctx->cap_elem_seen = bytes;
+        }
     }
-    /* lit (can_source refused), each unique vertex once, in parallel */
-    struct gather_job job = {ctx, nv, 0, elem, GL_UNSIGNED_INT, NULL, st, hgl_normal_matrix(ctx)};
-    hgl_pool_run(nv >= GATHER_PARALLEL_MIN ? hgl_pool_get(&ctx->pool, &ctx->pool_threads) : NULL,
-                 gather_job, &job);
-    leave_current(ctx, count, indices, itype, 0);
-    hgl_draw_indexed(ctx, prim, ctx->verts, nv, remap, count);
+    if (bytes <= ctx->cap_elem_seen) {
+        memcpy(ctx->elem_seen, indices, bytes);
+        ctx->elem_seen_bytes = bytes;
+        ctx->elem_seen_count = count;
+        ctx->elem_seen_nv = nv;
+        ctx->elem_seen_type = itype;
+    }
+    draw_remapped(ctx, prim, count, indices, itype, nv);
     return true;
 }
 
@@ -865,7 +913,15 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
      * index as it goes) keeps the plain path. */
     uint32_t *slot = NULL;
     size_t max = 0; /* the largest index (with the cache) */
-    if (indices && count >= 64 && count < UINT32_MAX && !ctx->index_array.enabled) {
+    const bool cached = indices && count >= 64 && count < UINT32_MAX && !ctx->index_array.enabled;
+    /* The same indices as the cache was last made from (a mesh drawn frame
+     * after frame): the same cache, without making it again. */
+    if (cached && hgl_draw_can_index(ctx, prim) && indices_seen(ctx, indices, itype, count) &&
+        verts_for(ctx, ctx->elem_seen_nv)) {
+        draw_remapped(ctx, prim, count, indices, itype, ctx->elem_seen_nv);
+        return;
+    }
+    if (cached) {
         max = max_index(indices, itype, count);
         if (max < 4 * count + 1024) {
             if (max + 1 > ctx->cap_elem_slot) {
@@ -887,14 +943,9 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
     const bool source = !slot && can_source(ctx, prim);
     const size_t step = !slot && independent(prim) ? PIECE : count;
     const size_t piece = step < count ? step : count;
-    if (!source && piece > ctx->cap_verts) {
-        struct hgl_vertex *p = piece > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->verts, piece * sizeof *p);
-        if (!p) {
-            hgl_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        ctx->verts = p;
-        ctx->cap_verts = piece;
+    if (!source && !verts_for(ctx, piece)) {
+        hgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
     }
     if (slot && max < UINT32_MAX && hgl_draw_can_index(ctx, prim) &&
         draw_unique(ctx, prim, count, indices, itype, slot))

@@ -6,7 +6,8 @@
  * drawn both ways in two contexts (the elements with 1, 2 and 3 threads,
  * and with indices of each type: GL_UNSIGNED_BYTE the triangles of the
  * first 256 vertices); images byte-identical, and the material and current
- * state left alike.
+ * state left alike.  And in one context drawing again and again, with the
+ * index array changed in place between draws.
  */
 #include "../pixels/pix_util.h"
 
@@ -155,10 +156,93 @@ static void test_repeated_indices(void **state)
     }
 }
 
+/* One context, drawing again and again: the post-transform cache is made
+ * once for indices drawn frame after frame, and must be made anew when the
+ * client changes its index array in place (same pointer, same count), at
+ * its last index or its first, or draws other indices. */
+static unsigned char *redraw(GLenum itype, const void *indices, int n)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (itype)
+        glDrawElements(GL_TRIANGLES, n, itype, indices);
+    else {
+        glBegin(GL_TRIANGLES);
+        for (int k = 0; k < n; k++)
+            glArrayElement((GLint)((const GLuint *)indices)[k]);
+        glEnd();
+    }
+    assert_no_gl_error();
+    return read_fb(S, S);
+}
+
+static void test_indices_changed_between_draws(void **state)
+{
+    (void)state;
+    make_mesh();
+    choose(N * N);
+    static const char *const threads[] = {"1", "2"};
+    static const GLenum types[] = {GL_UNSIGNED_INT, GL_UNSIGNED_SHORT};
+    static GLuint u32[sizeof use / sizeof use[0]], other[sizeof use / sizeof use[0]];
+    static GLushort u16[sizeof use / sizeof use[0]];
+    const int n = nuse;
+    for (int t = 0; t < 2; t++)
+        for (int ty = 0; ty < 2; ty++) {
+            setenv("HGL_NUM_THREADS", threads[t], 1);
+            struct pctx *p = pctx_new(S, S, 24, 0);
+            unsetenv("HGL_NUM_THREADS");
+            glMatrixMode(GL_PROJECTION);
+            glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0);
+            glMatrixMode(GL_MODELVIEW);
+            glTranslatef(0.0f, 0.0f, -2.5f);
+            glRotatef(-40.0f, 1.0f, 0.2f, 0.0f);
+            glEnable(GL_DEPTH_TEST);
+            glEnable(GL_LIGHTING);
+            glEnable(GL_LIGHT0);
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glVertexPointer(3, GL_FLOAT, 0, pos);
+            glNormalPointer(GL_FLOAT, 0, nrm);
+            memcpy(u32, use, sizeof use);
+            unsigned char *prev = NULL;
+            /* step 0 the mesh; 1 its last index changed in place, to a far
+             * vertex; 2 its first; 3 the same indices from another array;
+             * 4 fewer of them.  Each drawn twice with glDrawElements, against
+             * the same elements one by one (glArrayElement). */
+            for (int step = 0; step < 5; step++) {
+                if (step == 1)
+                    u32[n - 1] = u32[0];
+                if (step == 2)
+                    u32[0] = u32[n / 2];
+                const int count = step == 4 ? n - 3 * 40 : n;
+                unsigned char *want = redraw(0, u32, count);
+                if (step == 1 || step == 2) /* (the change shows) */
+                    assert_int_not_equal(memcmp(want, prev, S * S * 4), 0);
+                const GLuint *from = u32;
+                if (step == 3) {
+                    memcpy(other, u32, sizeof other);
+                    from = other;
+                }
+                for (int k = 0; k < count; k++)
+                    u16[k] = (GLushort)from[k];
+                const void *ix = ty ? (const void *)u16 : (const void *)from;
+                for (int again = 0; again < 2; again++) {
+                    unsigned char *a = redraw(types[ty], ix, count);
+                    assert_int_equal(memcmp(a, want, S * S * 4), 0);
+                    free(a);
+                }
+                free(prev);
+                prev = want;
+            }
+            free(prev);
+            pctx_free(p);
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_repeated_indices),
+        cmocka_unit_test(test_indices_changed_between_draws),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
