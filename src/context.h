@@ -275,14 +275,15 @@ struct hgl_context {
     /* the threads' batches (src/api/draw.c): each triangle set up, and the
      * screen tiles' lists of triangles */
     struct hgl_prepared *batch_prep;
-    /* per chunk of the batch: its tiles' lists (bin_list), where each
-     * tile's starts (bin_start), and scratch for making them (bin_pos); per
-     * thread and tile, the chunks the thread set up that have triangles
-     * there (bit c for chunk c; thread i's row at bin_mask + i *
-     * bin_mask_stride, written by that thread alone) */
-    uint32_t *bin_start, *bin_pos, *bin_list, *bin_mask;
-    size_t bin_mask_stride;
-    uint32_t *bin_order;            /* per thread, BATCH slots: a tile's triangles in order */
+    /* per thread: its triangles' tiles (bin_span, BATCH), where each
+     * tile's list starts in bin_list (bin_start, a row of bin_stride per
+     * thread), scratch for making them (bin_pos, the same), a tile's
+     * triangles in order (bin_order, BATCH); the lists of all (bin_list,
+     * BATCH per tile), taken in parts as they come (bin_used) */
+    struct tile_span *bin_span;
+    uint32_t *bin_start, *bin_pos, *bin_list, *bin_order;
+    size_t bin_stride;
+    atomic_uint bin_used;
     int bin_tiles, bin_threads;     /* the tiles and threads these are allocated for */
     bool bin_prefetchw;             /* the CPU has PREFETCHW (hgl_cpu_prefetchw) */
     atomic_uint chunk_next;         /* the next chunk for a thread to set up */

@@ -243,19 +243,17 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 /* Triangles go through in batches: the assembler's index triples are
  * collected, then the threads draw the batch in two steps.
  *  1. The threads take chunks of SETUP_CHUNK triangles as they come free
- *     and set them up into ctx->batch_prep.  The chunk's triangles then go
- *     into the chunk's own lists, one per screen tile (HGL_TILE_W x
- *     HGL_TILE_H) that a triangle's box meets, in order.
- *  2. After a barrier, the threads take tiles one at a time and draw the
- *     tile's triangles in it: the chunks' lists for that tile, chunk after
- *     chunk, so in primitive order.  Each thread has a share of the tiles,
- *     the same in every batch, and takes the next one nobody has taken yet
- *     of its own share first, then of the others': so a tile's pixels stay
- *     in one thread's cache from batch to batch, where the threads run on
- *     cores that do not share one.  Which chunks have triangles in a tile
- *     each thread notes for the chunks it set up, in a row of its own (no
- *     cache line that two threads write in turn); a tile's are the rows'
- *     union.
+ *     (so each thread's in order) and set them up into ctx->batch_prep,
+ *     noting the tiles (HGL_TILE_W x HGL_TILE_H) that each triangle's box
+ *     meets.  Out of chunks, each thread makes its own list per tile of
+ *     the triangles it set up, in order, in a part of bin_list of its own.
+ *  2. After a barrier, the threads take tiles one at a time and draw in
+ *     each the tile's triangles: the threads' lists for it merged by slot,
+ *     which is primitive order.  Each thread has a share of the tiles, the
+ *     same in every batch, and takes the next one nobody has taken yet of
+ *     its own share first, then of the others': so a tile's pixels stay in
+ *     one thread's cache from batch to batch, where the threads run on
+ *     cores that do not share one.
  *     The set-ups a thread draws were mostly made by the others: it asks
  *     for them PREP_AHEAD triangles ahead, and in step 1 asks for the slots
  *     it is about to write as for writing.
@@ -470,9 +468,6 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
            hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
 }
 
-#define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
-_Static_assert(BATCH_CHUNKS <= 32, "a tile's chunks are the bits of a 32-bit mask");
-
 /* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
 static size_t chunk_end(const struct draw_job *j, size_t c)
 {
@@ -480,32 +475,32 @@ static size_t chunk_end(const struct draw_job *j, size_t c)
 }
 
 /* The tiles a prepared triangle's box meets: nx across and ny down from
- * tile `first` (the box is inside the framebuffer); all 0 when it draws
- * nothing. */
+ * tile `first` (the box is inside the framebuffer); and its slot in
+ * batch_prep. */
 struct tile_span {
     int first, nx, ny;
+    uint32_t slot;
 };
 
-static struct tile_span box_tiles(const struct hgl_prepared *p, int tw)
+static struct tile_span box_tiles(const struct hgl_prepared *p, int tw, size_t slot)
 {
     const struct hgl_rect *b = &p->tri.box;
     const unsigned tx0 = (unsigned)b->x0 / HGL_TILE_W, ty0 = (unsigned)b->y0 / HGL_TILE_H;
     return (struct tile_span){(int)(ty0 * (unsigned)tw + tx0),
                               (int)((unsigned)(b->x1 - 1) / HGL_TILE_W - tx0 + 1),
-                              (int)((unsigned)(b->y1 - 1) / HGL_TILE_H - ty0 + 1)};
+                              (int)((unsigned)(b->y1 - 1) / HGL_TILE_H - ty0 + 1), (uint32_t)slot};
 }
 
-/* Every tile b of the n spans, in the spans' order (span k the prepared
- * triangle in slot t0 + k): counted in pos[b] (list NULL), or slot t0 + k
- * written to list[pos[b]++]. */
+/* Every tile b of the n spans, in the spans' order: counted in pos[b]
+ * (list NULL), or the span's slot written to list[pos[b]++]. */
 static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *pos,
-                     uint32_t *list, size_t t0)
+                     uint32_t *list)
 {
     for (size_t k = 0; k < n; k++) {
         const int nx = span[k].nx, ny = span[k].ny;
         if (nx == 1 && ny == 1) { /* (a small triangle's, mostly) */
             if (list)
-                list[pos[span[k].first]++] = (uint32_t)(t0 + k);
+                list[pos[span[k].first]++] = span[k].slot;
             else
                 pos[span[k].first]++;
             continue;
@@ -513,25 +508,22 @@ static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *p
         for (int y = 0, b = span[k].first; y < ny; y++, b += tw)
             for (int x = 0; x < nx; x++) {
                 if (list)
-                    list[pos[b + x]++] = (uint32_t)(t0 + k);
+                    list[pos[b + x]++] = span[k].slot;
                 else
                     pos[b + x]++;
             }
     }
 }
 
-/* Set up chunk c of the batch and make its lists: for each tile b with
- * bit c set in mask[b] (the row of the thread doing this), the prepared
- * triangles in the slots bin_list[c * SETUP_CHUNK * nt + k] of batch_prep
- * for k from bin_start[c * (nt + 1) + b] up to the next tile's start. */
-static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
+/* Set up chunk c of the batch into its slots of batch_prep, and put the
+ * tiles of its triangles that draw something at span[n] on, in order;
+ * returns the new number of spans. */
+static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *span, size_t n)
 {
     struct hgl_context *ctx = j->ctx;
-    const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
+    const int tw = ctx->fb.tiles_x;
     const size_t t0 = c * SETUP_CHUNK, t1 = chunk_end(j, c);
-    struct tile_span span[SETUP_CHUNK];
     struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
-    int lo = nt, hi = -1;
     if (j->fused)
         transform_tris(j, t0, t1, made);
     /* The triangles that draw something, packed in order from the chunk's
@@ -540,36 +532,79 @@ static void bin_chunk(const struct draw_job *j, size_t c, uint32_t *mask)
      * few slots over and over, in the cache, rather than a slot each. */
     size_t kept = 0;
     struct setup_group g = {.quad = hgl_box_quad_ok()};
+    for (size_t k = 0; k < PREP_AHEAD && t0 + k < t1; k++)
+        prefetch_prepared_w(&ctx->batch_prep[t0 + k], ctx->bin_prefetchw);
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
-        if (t0 + kept + PREP_AHEAD < t1)
-            prefetch_prepared_w(p + PREP_AHEAD, ctx->bin_prefetchw);
         if (!prepare(j, t, t0, t1, made, &g, p))
             continue;
-        struct tile_span *s = &span[kept++];
-        *s = box_tiles(p, tw);
-        const int last = s->first + (s->ny - 1) * tw + s->nx - 1;
-        lo = s->first < lo ? s->first : lo;
-        hi = last > hi ? last : hi;
+        span[n++] = box_tiles(p, tw, t0 + kept);
+        kept++;
+        if (t0 + kept + PREP_AHEAD < t1)
+            prefetch_prepared_w(p + PREP_AHEAD, ctx->bin_prefetchw);
     }
-    if (lo > hi)
-        return;
-    /* count each tile's triangles, then turn the counts into starts and
-     * the starts into write positions */
-    uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
-    uint32_t *pos = ctx->bin_pos + c * (size_t)nt;
-    memset(pos + lo, 0, (size_t)(hi - lo + 1) * sizeof *pos);
-    bin_pass(span, kept, tw, pos, NULL, t0);
+    return n;
+}
+
+/* Thread index's lists of the tiles, from its n spans (its triangles, in
+ * order): tile b's slots are bin_list[k] for k from start[b] up to
+ * start[b + 1], start the thread's row of bin_start, in a part of bin_list
+ * of the thread's own. */
+static void bin_lists(struct hgl_context *ctx, int index, const struct tile_span *span, size_t n)
+{
+    const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
+    uint32_t *start = ctx->bin_start + (size_t)index * ctx->bin_stride;
+    uint32_t *pos = ctx->bin_pos + (size_t)index * ctx->bin_stride;
+    memset(pos, 0, (size_t)nt * sizeof *pos);
+    bin_pass(span, n, tw, pos, NULL);
     uint32_t total = 0;
-    for (int b = lo; b <= hi; b++) {
-        if (pos[b])
-            mask[b] |= 1u << c;
-        start[b] = total;
+    for (int b = 0; b < nt; b++)
         total += pos[b];
+    /* (every triangle in every tile at most: BATCH * nt in all) */
+    uint32_t at = total ? atomic_fetch_add_explicit(&ctx->bin_used, total, memory_order_relaxed) : 0;
+    for (int b = 0; b < nt; b++) {
+        start[b] = at;
+        at += pos[b];
         pos[b] = start[b];
     }
-    start[hi + 1] = total;
-    bin_pass(span, kept, tw, pos, ctx->bin_list + c * SETUP_CHUNK * (size_t)nt, t0);
+    start[nt] = at;
+    bin_pass(span, n, tw, pos, ctx->bin_list);
+}
+
+/* Tile b's triangles, the slots of the threads' lists for it merged in
+ * the order of the slots, which is the order they were drawn in (each
+ * thread's list is in it: its chunks come to it in order); returns how
+ * many. */
+static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32_t *order)
+{
+    const uint32_t *list = ctx->bin_list;
+    uint32_t e[HGL_POOL_MAX_THREADS], end[HGL_POOL_MAX_THREADS];
+    int m = 0; /* (the lists with slots left) */
+    for (int i = 0; i < count; i++) {
+        const uint32_t *start = ctx->bin_start + (size_t)i * ctx->bin_stride;
+        if (start[b] < start[b + 1]) {
+            e[m] = start[b];
+            end[m++] = start[b + 1];
+        }
+    }
+    size_t n = 0;
+    while (m > 1) {
+        int first = 0;
+        for (int i = 1; i < m; i++)
+            if (list[e[i]] < list[e[first]])
+                first = i;
+        order[n++] = list[e[first]++];
+        if (e[first] == end[first]) {
+            m--;
+            e[first] = e[m];
+            end[first] = end[m];
+        }
+    }
+    if (m == 1) {
+        memcpy(order + n, list + e[0], (end[0] - e[0]) * sizeof *order);
+        n += end[0] - e[0];
+    }
+    return n;
 }
 
 static void raster_job(void *arg, int index, int count)
@@ -597,42 +632,34 @@ static void raster_job(void *arg, int index, int count)
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
     /* 1: chunks of the batch, each to the first thread free to take it */
-    uint32_t *mask = ctx->bin_mask + (size_t)index * ctx->bin_mask_stride;
-    memset(mask, 0, (size_t)nt * sizeof *mask); /* (read by all in the last run's step 2) */
+    struct tile_span *span = ctx->bin_span + (size_t)index * BATCH;
+    size_t n = 0;
     for (;;) {
         const size_t c = atomic_fetch_add_explicit(&ctx->chunk_next, 1u, memory_order_relaxed);
         if (c >= chunks)
             break;
-        bin_chunk(j, c, mask);
+        n = setup_chunk(j, c, span, n);
     }
+    bin_lists(ctx, index, span, n);
     hgl_pool_barrier(ctx->pool);
     /* 2: the tiles, each to the first thread free to take it, its own share first */
     uint32_t *order = ctx->bin_order + (size_t)index * BATCH; /* (the tile's triangles) */
+    size_t lo, hi; /* (the share's tiles) */
+    hgl_pool_range((size_t)nt, index, count, &lo, &hi);
     for (int share = index, left = count; left > 0;) {
-        size_t lo, hi;
-        hgl_pool_range((size_t)nt, share, count, &lo, &hi);
         const unsigned b = (unsigned)lo + atomic_fetch_add_explicit(&ctx->tile_next[share].next, 1u,
                                                                     memory_order_relaxed);
         if (b >= hi) {
             share = share + 1 < count ? share + 1 : 0;
             left--;
+            hgl_pool_range((size_t)nt, share, count, &lo, &hi);
             continue;
         }
         const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
         const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
-        uint32_t m = 0; /* (the chunks with triangles here) */
-        for (int i = 0; i < count; i++)
-            m |= ctx->bin_mask[(size_t)i * ctx->bin_mask_stride + b];
-        size_t n = 0;
-        for (; m; m &= m - 1) {
-            const size_t c = (size_t)__builtin_ctz(m);
-            const uint32_t *start = ctx->bin_start + c * (size_t)(nt + 1);
-            const uint32_t *list = ctx->bin_list + c * SETUP_CHUNK * (size_t)nt;
-            for (uint32_t e = start[b]; e < start[b + 1]; e++)
-                order[n++] = list[e];
-        }
-        for (size_t k = 0; k < n; k++) {
-            if (k + PREP_AHEAD < n)
+        const size_t m = tile_order(ctx, (int)b, count, order);
+        for (size_t k = 0; k < m; k++) {
+            if (k + PREP_AHEAD < m)
                 prefetch_prepared(&ctx->batch_prep[order[k + PREP_AHEAD]]);
             hgl_raster_planned(&plan, &ctx->batch_prep[order[k]], r);
         }
@@ -678,12 +705,11 @@ void hgl_free_bins(struct hgl_context *ctx)
     free(ctx->bin_start);
     free(ctx->bin_pos);
     free(ctx->bin_list);
-    free(ctx->bin_mask);
+    free(ctx->bin_span);
     free(ctx->bin_order);
     ctx->batch_prep = NULL;
-    ctx->bin_order = NULL;
-    ctx->bin_start = ctx->bin_pos = ctx->bin_list = NULL;
-    ctx->bin_mask = NULL;
+    ctx->bin_start = ctx->bin_pos = ctx->bin_list = ctx->bin_order = NULL;
+    ctx->bin_span = NULL;
     ctx->bin_tiles = ctx->bin_threads = 0;
 }
 
@@ -696,22 +722,20 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
         return true;
     const size_t n = (size_t)nt;
     hgl_free_bins(ctx);
+    const size_t threads = ctx->pool_threads > 1 ? (size_t)ctx->pool_threads : 1;
+    /* (each thread's rows on cache lines of their own) */
+    ctx->bin_stride = (n + 1 + 15u) / 16u * 16u;
     ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
-    ctx->bin_start = malloc(BATCH_CHUNKS * (n + 1) * sizeof *ctx->bin_start);
-    ctx->bin_pos = malloc(BATCH_CHUNKS * n * sizeof *ctx->bin_pos);
-    /* every triangle of a chunk in every tile, at worst */
-    ctx->bin_list = malloc(BATCH_CHUNKS * SETUP_CHUNK * n * sizeof *ctx->bin_list);
-    /* (each thread's row on cache lines of its own) */
-    ctx->bin_mask_stride = (n + 15u) / 16u * 16u;
-    const int threads = ctx->pool_threads > 1 ? ctx->pool_threads : 1;
-    ctx->bin_mask =
-        aligned_alloc(64, (size_t)threads * ctx->bin_mask_stride * sizeof *ctx->bin_mask);
-    ctx->bin_order = malloc((size_t)threads * BATCH * sizeof *ctx->bin_order);
+    ctx->bin_start = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_start);
+    ctx->bin_pos = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_pos);
+    ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* (every triangle in every tile) */
+    ctx->bin_span = malloc(threads * BATCH * sizeof *ctx->bin_span);
+    ctx->bin_order = malloc(threads * BATCH * sizeof *ctx->bin_order);
     ctx->bin_tiles = nt;
-    ctx->bin_threads = threads;
+    ctx->bin_threads = (int)threads;
     ctx->bin_prefetchw = hgl_cpu_prefetchw();
-    if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list &&
-        ctx->bin_mask && ctx->bin_order)
+    if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list && ctx->bin_span &&
+        ctx->bin_order)
         return true;
     hgl_free_bins(ctx);
     return false;
@@ -725,6 +749,7 @@ static bool bins_for_run(struct hgl_context *ctx)
     if (nt <= 0 || !bins_ready(ctx, nt))
         return false;
     atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
+    atomic_store_explicit(&ctx->bin_used, 0u, memory_order_relaxed);
     for (int i = 0; i < ctx->pool_threads && i < HGL_POOL_MAX_THREADS; i++)
         atomic_store_explicit(&ctx->tile_next[i].next, 0u, memory_order_relaxed);
     return true;

@@ -10,7 +10,7 @@ the tiny stage and the pixel loop (hgl_raster_planned, raster_body), the
 gather of glDrawElements' elements (gather_job), the set-up's request
 for indexed vertices (prepare), and the threads' requests for the set-ups
 they draw and, as PREFETCHW, for the slots they write (raster_job,
-bin_chunk).  Elsewhere (another CPU, no objdump) it is skipped.
+setup_chunk).  Elsewhere (another CPU, no objdump) it is skipped.
 Usage: test_prefetches.py LIBHGL.so
 """
 import platform
@@ -20,12 +20,12 @@ import subprocess
 import sys
 
 # Each site, by the functions it may end up in (unoptimized, raster_tiny is
-# not inlined into hgl_raster_planned, nor bin_chunk into raster_job), and
+# not inlined into hgl_raster_planned, nor setup_chunk into raster_job), and
 # the instructions that it asks with.
 ANY, WRITE = r"\bprefetch", r"\bprefetchw\b"
 WANTED = [(("hgl_raster_planned", "raster_tiny"), ANY), (("raster_body",), ANY),
           (("gather_job",), ANY), (("prepare",), ANY), (("raster_job",), ANY),
-          (("raster_job", "bin_chunk"), WRITE)]
+          (("raster_job", "setup_chunk"), WRITE)]
 
 
 def main():

@@ -11,7 +11,10 @@
  *    those of the nearest covering triangle, from the clipping reference of
  *    rt_clipref.h.  Pixels within 1e-6 pixel of an edge of a covering
  *    triangle, or where the two nearest depths are within 2^-20, are not
- *    judged; color tolerance 1 (8-bit), depth tolerance 2^-20.
+ *    judged; color tolerance 1 (8-bit), depth tolerance 2^-20;
+ *  - ~3000 overlapping triangles without the depth test from one vertex
+ *    array: at every pixel the color of the last one covering it, so that
+ *    the threads' parts of the batch are drawn in the array's order.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -287,11 +290,100 @@ static void test_depth_scene(void **state)
                  bad_cov, bad_col, bad_z);
 }
 
+/* ---- draw order ------------------------------------------------------------ */
+
+/* ~3000 overlapping triangles without the depth test, from a vertex array
+ * (one batch, set up in chunks on the three threads and drawn tile by
+ * tile): at every pixel the color must be that of the last triangle in
+ * the array covering it, each triangle's color its own number.  Pixels
+ * whose last deciding triangle has an edge within 1e-6 pixel are not
+ * judged. */
+#define NORDER 3000
+static void test_draw_order(void **state)
+{
+    (void)state;
+    static struct cv tris[NORDER][3];
+    static struct poly polys[NORDER];
+    static GLfloat pos[NORDER * 3][4];
+    static GLubyte col[NORDER * 3][4];
+    static int who[W * H];
+    static unsigned char amb[W * H], rgba[W * H * 4];
+    struct rt_rng rng = {0x0bde0001};
+    for (int k = 0; k < NORDER; k++) {
+        double cx = rt_range(&rng, -1.1, 1.1), cy = rt_range(&rng, -1.1, 1.1);
+        double size = rt_range(&rng, 0.05, 0.5);
+        for (int i = 0; i < 3; i++) {
+            struct cv *v = &tris[k][i];
+            v->c[0] = (double)(float)(cx + rt_range(&rng, -size, size));
+            v->c[1] = (double)(float)(cy + rt_range(&rng, -size, size));
+            v->c[2] = (double)(float)rt_range(&rng, -0.9, 0.9);
+            v->c[3] = 1.0;
+            for (int q = 0; q < 4; q++)
+                pos[3 * k + i][q] = (GLfloat)v->c[q];
+            col[3 * k + i][0] = (GLubyte)(k & 255);
+            col[3 * k + i][1] = (GLubyte)(k >> 8);
+            col[3 * k + i][2] = 200;
+            col[3 * k + i][3] = 255;
+        }
+        rt_reference_polygon(tris[k], 0, 1, &polys[k], true, W, H);
+    }
+    for (int i = 0; i < W * H; i++) {
+        who[i] = -1;
+        amb[i] = 0;
+    }
+    for (int k = 0; k < NORDER; k++)
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++) {
+                const int c = rt_poly_classify(&polys[k], x + 0.5, y + 0.5, EDGE_TOL);
+                if (c > 0) {
+                    who[y * W + x] = k;
+                    amb[y * W + x] = 0;
+                } else if (c == 0) {
+                    amb[y * W + x] = 1;
+                }
+            }
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_DEPTH_TEST);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(4, GL_FLOAT, 0, pos);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
+    glDrawArrays(GL_TRIANGLES, 0, NORDER * 3);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    assert_int_equal(glGetError(), GL_NO_ERROR);
+    long judged = 0, bad = 0, layered = 0;
+    for (int i = 0; i < W * H; i++) {
+        if (amb[i])
+            continue;
+        const unsigned char *p = rgba + 4 * i;
+        const int k = who[i];
+        const unsigned char want[4] = {k < 0 ? 0 : (unsigned char)(k & 255),
+                                       k < 0 ? 0 : (unsigned char)(k >> 8), k < 0 ? 0 : 200,
+                                       k < 0 ? 0 : 255};
+        judged++;
+        layered += k >= NORDER / 2;
+        if (memcmp(p, want, 4) != 0 && bad++ < 5)
+            print_error("draw order: pixel (%d,%d) is %d,%d,%d, the last triangle there is %d\n",
+                        i % W, i / W, p[0], p[1], p[2], k);
+    }
+    print_message("draw order: %ld pixels judged\n", judged);
+    assert_true(judged > W * H * 9 / 10 && layered > W * H / 2);
+    if (bad)
+        fail_msg("draw order: %ld pixels not the last triangle's", bad);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_big_tilings),
         cmocka_unit_test(test_depth_scene),
+        cmocka_unit_test(test_draw_order),
     };
     return cmocka_run_group_tests_name("raster_parallel", tests, group_setup, group_teardown);
 }
