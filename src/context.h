@@ -126,6 +126,13 @@ struct hgl_dl_state {
     GLboolean kept_edge_flag;
 };
 
+/* A counter of the items a thread has taken of its share of a run's (one to
+ * a cache line). */
+struct hgl_claim {
+    atomic_uint next;
+    char pad[60];
+};
+
 struct hgl_context {
     GLenum error;                   /* first unread error, GL_NO_ERROR if none */
 
@@ -286,14 +293,9 @@ struct hgl_context {
     atomic_uint bin_used;
     int bin_tiles, bin_threads;     /* the tiles and threads these are allocated for */
     bool bin_prefetchw;             /* the CPU has PREFETCHW (hgl_cpu_prefetchw) */
-    atomic_uint chunk_next;         /* the next chunk for a thread to set up */
-    /* the next tile of each thread's share of the screen, taken by that
-     * thread first and by the others once theirs are done (one to a cache
-     * line) */
-    struct {
-        atomic_uint next;
-        char pad[60];
-    } tile_next[HGL_POOL_MAX_THREADS];
+    /* the next chunk and the next tile of each thread's share of them,
+     * taken by that thread first and by the others once theirs are done */
+    struct hgl_claim claim_chunk[HGL_POOL_MAX_THREADS], claim_tile[HGL_POOL_MAX_THREADS];
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -242,18 +242,20 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
 
 /* Triangles go through in batches: the assembler's index triples are
  * collected, then the threads draw the batch in two steps.
- *  1. The threads take chunks of SETUP_CHUNK triangles as they come free
- *     (so each thread's in order) and set them up into ctx->batch_prep,
+ *  1. The threads take chunks of SETUP_CHUNK triangles as they come free,
+ *     each from its own share of them first (so that its vertices follow
+ *     each other in the arrays), and set them up into ctx->batch_prep,
  *     noting the tiles (HGL_TILE_W x HGL_TILE_H) that each triangle's box
  *     meets.  Out of chunks, each thread makes its own list per tile of
- *     the triangles it set up, in order, in a part of bin_list of its own.
+ *     the triangles it set up, in the chunks' order, in a part of bin_list
+ *     of its own.
  *  2. After a barrier, the threads take tiles one at a time and draw in
  *     each the tile's triangles: the threads' lists for it merged by slot,
  *     which is primitive order.  Each thread has a share of the tiles, the
  *     same in every batch, and takes the next one nobody has taken yet of
- *     its own share first, then of the others': so a tile's pixels stay in
- *     one thread's cache from batch to batch, where the threads run on
- *     cores that do not share one.
+ *     its own share first, then of the others' (claim_next): so a tile's
+ *     pixels stay in one thread's cache from batch to batch, where the
+ *     threads run on cores that do not share one.
  *     The set-ups a thread draws were mostly made by the others: it asks
  *     for them PREP_AHEAD triangles ahead, and in step 1 asks for the slots
  *     it is about to write as for writing.
@@ -468,6 +470,8 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
            hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
 }
 
+#define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
+
 /* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
 static size_t chunk_end(const struct draw_job *j, size_t c)
 {
@@ -546,17 +550,31 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
     return n;
 }
 
-/* Thread index's lists of the tiles, from its n spans (its triangles, in
- * order): tile b's slots are bin_list[k] for k from start[b] up to
- * start[b + 1], start the thread's row of bin_start, in a part of bin_list
- * of the thread's own. */
-static void bin_lists(struct hgl_context *ctx, int index, const struct tile_span *span, size_t n)
+/* The spans a thread made of chunk `chunk`: span[begin] up to span[end]. */
+struct chunk_spans {
+    size_t chunk, begin, end;
+};
+
+/* Thread index's lists of the tiles, from the spans of the ng chunks it
+ * set up (in the order it took them, which the lists are not: they are in
+ * the chunks' order): tile b's slots are bin_list[k] for k from start[b]
+ * up to start[b + 1], start the thread's row of bin_start, in a part of
+ * bin_list of the thread's own. */
+static void bin_lists(struct hgl_context *ctx, int index, const struct tile_span *span,
+                      struct chunk_spans *group, size_t ng)
 {
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
+    for (size_t i = 1; i < ng; i++) /* (a few runs in order already) */
+        for (size_t k = i; k > 0 && group[k - 1].chunk > group[k].chunk; k--) {
+            const struct chunk_spans g = group[k];
+            group[k] = group[k - 1];
+            group[k - 1] = g;
+        }
     uint32_t *start = ctx->bin_start + (size_t)index * ctx->bin_stride;
     uint32_t *pos = ctx->bin_pos + (size_t)index * ctx->bin_stride;
     memset(pos, 0, (size_t)nt * sizeof *pos);
-    bin_pass(span, n, tw, pos, NULL);
+    for (size_t i = 0; i < ng; i++)
+        bin_pass(span + group[i].begin, group[i].end - group[i].begin, tw, pos, NULL);
     uint32_t total = 0;
     for (int b = 0; b < nt; b++)
         total += pos[b];
@@ -568,7 +586,40 @@ static void bin_lists(struct hgl_context *ctx, int index, const struct tile_span
         pos[b] = start[b];
     }
     start[nt] = at;
-    bin_pass(span, n, tw, pos, ctx->bin_list);
+    for (size_t i = 0; i < ng; i++)
+        bin_pass(span + group[i].begin, group[i].end - group[i].begin, tw, pos, ctx->bin_list);
+}
+
+/* Where a thread takes the items of a run from: the share of thread
+ * `share` of n items (hgl_pool_range), [lo, hi); `left` shares to go. */
+struct claim_state {
+    size_t n, lo, hi;
+    int share, left, count;
+};
+
+static struct claim_state claim_start(size_t n, int index, int count)
+{
+    struct claim_state s = {.n = n, .share = index, .left = count, .count = count};
+    hgl_pool_range(n, index, count, &s.lo, &s.hi);
+    return s;
+}
+
+/* The next item for the thread: of its own share while any is left, then
+ * of the others' in turn; false when none is left anywhere. */
+static bool claim_next(struct hgl_claim *claim, struct claim_state *s, size_t *item)
+{
+    while (s->left > 0) {
+        const size_t k = s->lo + atomic_fetch_add_explicit(&claim[s->share].next, 1u,
+                                                           memory_order_relaxed);
+        if (k < s->hi) {
+            *item = hgl_pool_claim_backward ? s->hi - 1 - (k - s->lo) : k;
+            return true;
+        }
+        s->share = s->share + 1 < s->count ? s->share + 1 : 0;
+        s->left--;
+        hgl_pool_range(s->n, s->share, s->count, &s->lo, &s->hi);
+    }
+    return false;
 }
 
 /* Tile b's triangles, the slots of the threads' lists for it merged in
@@ -631,30 +682,25 @@ static void raster_job(void *arg, int index, int count)
     }
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
-    /* 1: chunks of the batch, each to the first thread free to take it */
+    /* 1: chunks of the batch, each to the first thread free to take it, its
+     * own share first (the vertices of a thread's chunks then follow each
+     * other in the arrays) */
     struct tile_span *span = ctx->bin_span + (size_t)index * BATCH;
-    size_t n = 0;
-    for (;;) {
-        const size_t c = atomic_fetch_add_explicit(&ctx->chunk_next, 1u, memory_order_relaxed);
-        if (c >= chunks)
-            break;
+    struct chunk_spans group[BATCH_CHUNKS];
+    size_t n = 0, ng = 0, c;
+    struct claim_state cs = claim_start(chunks, index, count);
+    while (claim_next(ctx->claim_chunk, &cs, &c)) {
+        group[ng].chunk = c;
+        group[ng].begin = n;
         n = setup_chunk(j, c, span, n);
+        group[ng++].end = n;
     }
-    bin_lists(ctx, index, span, n);
+    bin_lists(ctx, index, span, group, ng);
     hgl_pool_barrier(ctx->pool);
     /* 2: the tiles, each to the first thread free to take it, its own share first */
     uint32_t *order = ctx->bin_order + (size_t)index * BATCH; /* (the tile's triangles) */
-    size_t lo, hi; /* (the share's tiles) */
-    hgl_pool_range((size_t)nt, index, count, &lo, &hi);
-    for (int share = index, left = count; left > 0;) {
-        const unsigned b = (unsigned)lo + atomic_fetch_add_explicit(&ctx->tile_next[share].next, 1u,
-                                                                    memory_order_relaxed);
-        if (b >= hi) {
-            share = share + 1 < count ? share + 1 : 0;
-            left--;
-            hgl_pool_range((size_t)nt, share, count, &lo, &hi);
-            continue;
-        }
+    struct claim_state ts = claim_start((size_t)nt, index, count);
+    for (size_t b; claim_next(ctx->claim_tile, &ts, &b);) {
         const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
         const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
         const size_t m = tile_order(ctx, (int)b, count, order);
@@ -748,10 +794,11 @@ static bool bins_for_run(struct hgl_context *ctx)
     const int nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
     if (nt <= 0 || !bins_ready(ctx, nt))
         return false;
-    atomic_store_explicit(&ctx->chunk_next, 0u, memory_order_relaxed);
     atomic_store_explicit(&ctx->bin_used, 0u, memory_order_relaxed);
-    for (int i = 0; i < ctx->pool_threads && i < HGL_POOL_MAX_THREADS; i++)
-        atomic_store_explicit(&ctx->tile_next[i].next, 0u, memory_order_relaxed);
+    for (int i = 0; i < ctx->pool_threads && i < HGL_POOL_MAX_THREADS; i++) {
+        atomic_store_explicit(&ctx->claim_chunk[i].next, 0u, memory_order_relaxed);
+        atomic_store_explicit(&ctx->claim_tile[i].next, 0u, memory_order_relaxed);
+    }
     return true;
 }
 

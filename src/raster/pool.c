@@ -44,6 +44,8 @@ static unsigned spin_while(const atomic_uint *v, unsigned x, bool equal)
 
 #define MAX_THREADS HGL_POOL_MAX_THREADS
 
+bool hgl_pool_claim_backward = false;
+
 struct hgl_pool {
     int threads;
     pthread_t tid[MAX_THREADS];

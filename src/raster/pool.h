@@ -6,6 +6,7 @@
 #ifndef HGL_RASTER_POOL_H
 #define HGL_RASTER_POOL_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 struct hgl_pool;
@@ -34,6 +35,11 @@ void hgl_pool_run(struct hgl_pool *pool, void (*fn)(void *arg, int index, int co
  * here, so that what each wrote before is seen by all after.  Every thread
  * must call it as often as the others; with no pool (NULL) it returns. */
 void hgl_pool_barrier(struct hgl_pool *pool);
+
+/* Whether the threads of a batch's run take each share of its chunks and
+ * tiles from its last item down (false; the tests set it, so that each
+ * thread sets up its chunks out of their order). */
+extern bool hgl_pool_claim_backward;
 
 /* Thread index's share [*lo, *hi) of n items split in count contiguous
  * ranges, in order. */

@@ -12,7 +12,7 @@ unit_tests += [
   ['raster_wzero', files('test_wzero.c'), 'public', 'raster'],
   ['raster_adversarial', files('test_adversarial.c'), 'public', 'raster'],
   ['raster_prims', files('test_prims.c'), 'public', 'raster'],
-  ['raster_parallel', files('test_parallel.c'), 'public', 'raster'],
+  ['raster_parallel', files('test_parallel.c'), 'internal', 'raster'],
   ['raster_hierarchy', files('test_hierarchy.c'), 'internal', 'raster'],
   ['raster_tiny', files('test_tiny.c'), 'internal', 'raster'],
 ]

@@ -12,9 +12,10 @@
  *    rt_clipref.h.  Pixels within 1e-6 pixel of an edge of a covering
  *    triangle, or where the two nearest depths are within 2^-20, are not
  *    judged; color tolerance 1 (8-bit), depth tolerance 2^-20;
- *  - ~3000 overlapping triangles without the depth test from one vertex
+ *  - 12000 overlapping triangles without the depth test from one vertex
  *    array: at every pixel the color of the last one covering it, so that
- *    the threads' parts of the batch are drawn in the array's order.
+ *    the threads' parts of the batch are drawn in the array's order (also
+ *    with each thread's chunks set up out of their order).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -30,6 +31,7 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include "raster/pool.h"
 #include "rt_clipref.h"
 #include "rt_common.h"
 
@@ -292,13 +294,13 @@ static void test_depth_scene(void **state)
 
 /* ---- draw order ------------------------------------------------------------ */
 
-/* ~3000 overlapping triangles without the depth test, from a vertex array
- * (one batch, set up in chunks on the three threads and drawn tile by
+/* 12000 overlapping triangles without the depth test, from a vertex array
+ * (three batches, each set up in chunks on the three threads and drawn tile by
  * tile): at every pixel the color must be that of the last triangle in
  * the array covering it, each triangle's color its own number.  Pixels
  * whose last deciding triangle has an edge within 1e-6 pixel are not
  * judged. */
-#define NORDER 3000
+#define NORDER 12000
 static void test_draw_order(void **state)
 {
     (void)state;
@@ -331,9 +333,17 @@ static void test_draw_order(void **state)
         who[i] = -1;
         amb[i] = 0;
     }
-    for (int k = 0; k < NORDER; k++)
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W; x++) {
+    for (int k = 0; k < NORDER; k++) {
+        const struct poly *P = &polys[k];
+        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+        for (int i = 0; i < P->n; i++) {
+            x0 = fmin(x0, P->x[i]), x1 = fmax(x1, P->x[i]);
+            y0 = fmin(y0, P->y[i]), y1 = fmax(y1, P->y[i]);
+        }
+        const int ix0 = (int)fmax(0, floor(x0) - 1), ix1 = (int)fmin(W - 1, ceil(x1) + 1);
+        const int iy0 = (int)fmax(0, floor(y0) - 1), iy1 = (int)fmin(H - 1, ceil(y1) + 1);
+        for (int y = iy0; y <= iy1; y++)
+            for (int x = ix0; x <= ix1; x++) {
                 const int c = rt_poly_classify(&polys[k], x + 0.5, y + 0.5, EDGE_TOL);
                 if (c > 0) {
                     who[y * W + x] = k;
@@ -342,40 +352,48 @@ static void test_draw_order(void **state)
                     amb[y * W + x] = 1;
                 }
             }
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_DEPTH_TEST);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(4, GL_FLOAT, 0, pos);
-    glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
-    glDrawArrays(GL_TRIANGLES, 0, NORDER * 3);
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_COLOR_ARRAY);
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    assert_int_equal(glGetError(), GL_NO_ERROR);
-    long judged = 0, bad = 0, layered = 0;
-    for (int i = 0; i < W * H; i++) {
-        if (amb[i])
-            continue;
-        const unsigned char *p = rgba + 4 * i;
-        const int k = who[i];
-        const unsigned char want[4] = {k < 0 ? 0 : (unsigned char)(k & 255),
-                                       k < 0 ? 0 : (unsigned char)(k >> 8), k < 0 ? 0 : 200,
-                                       k < 0 ? 0 : 255};
-        judged++;
-        layered += k >= NORDER / 2;
-        if (memcmp(p, want, 4) != 0 && bad++ < 5)
-            print_error("draw order: pixel (%d,%d) is %d,%d,%d, the last triangle there is %d\n",
-                        i % W, i / W, p[0], p[1], p[2], k);
     }
-    print_message("draw order: %ld pixels judged\n", judged);
-    assert_true(judged > W * H * 9 / 10 && layered > W * H / 2);
-    if (bad)
-        fail_msg("draw order: %ld pixels not the last triangle's", bad);
+    /* the threads' shares of the chunks and tiles taken in order, and
+     * backward (each thread's chunks then come to it out of order) */
+    for (int backward = 0; backward < 2; backward++) {
+        hgl_pool_claim_backward = backward;
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glDisable(GL_DEPTH_TEST);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(4, GL_FLOAT, 0, pos);
+        glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
+        glDrawArrays(GL_TRIANGLES, 0, NORDER * 3);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+        glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        assert_int_equal(glGetError(), GL_NO_ERROR);
+        long judged = 0, bad = 0, layered = 0;
+        for (int i = 0; i < W * H; i++) {
+            if (amb[i])
+                continue;
+            const unsigned char *p = rgba + 4 * i;
+            const int k = who[i];
+            const unsigned char want[4] = {k < 0 ? 0 : (unsigned char)(k & 255),
+                                           k < 0 ? 0 : (unsigned char)(k >> 8), k < 0 ? 0 : 200,
+                                           k < 0 ? 0 : 255};
+            judged++;
+            layered += k >= NORDER / 2;
+            if (memcmp(p, want, 4) != 0 && bad++ < 5)
+                print_error("draw order: pixel (%d,%d) is %d,%d,%d, the last triangle there is %d\n",
+                            i % W, i / W, p[0], p[1], p[2], k);
+        }
+        print_message("draw order (%s): %ld pixels judged\n", backward ? "backward" : "forward",
+                      judged);
+        assert_true(judged > W * H * 9 / 10 && layered > W * H / 2);
+        if (bad)
+            fail_msg("draw order: %ld pixels not the last triangle's", bad);
+    }
+    hgl_pool_claim_backward = false;
 }
 
 int main(void)
