@@ -423,10 +423,34 @@ HGL_PREFETCHES void prefetch_prepared_w(struct hgl_prepared *p, bool w)
     prefetch_write((char *)p + sizeof *p - 1, w);
 }
 
+/* The rows of the small boxes of a group's drawn lanes after the first
+ * (which is drawn at once), both ends, in the color buffer and the depth
+ * buffer (depth): they are drawn one after the other, each after the
+ * one before is done. */
+HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struct hgl_box_quad *q,
+                                   bool depth)
+{
+    for (int k = 1; k < 4; k++) {
+        if (!(q->drawn >> k & 1u) || q->y1[k] - q->y0[k] > 16 || q->x1[k] - q->x0[k] > 32)
+            continue;
+        for (int y = q->y0[k]; y < q->y1[k]; y++) {
+            const size_t a = (size_t)y * (size_t)fb->width + (size_t)q->x0[k];
+            const size_t b = a + (size_t)(q->x1[k] - q->x0[k] - 1);
+            if (depth) {
+                __builtin_prefetch(fb->depth + a, 1);
+                __builtin_prefetch(fb->depth + b, 1);
+            }
+            __builtin_prefetch(fb->color + 4 * a, 1);
+            __builtin_prefetch(fb->color + 4 * b, 1);
+        }
+    }
+}
+
 /* A chunk's triangles in groups of four from its first (quad: with the
  * boxes of a group found at once, hgl_blinn_quad). */
 struct setup_group {
     bool quad;
+    const struct hgl_framebuffer *ahead; /* (one thread: the group's rows asked for, here) */
     const struct hgl_rvertex *vs[4][4]; /* each triangle's tri_rverts */
     struct hgl_box_quad q;
 };
@@ -452,6 +476,8 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                 memcpy(tri[k], g->vs[k], sizeof tri[k]);
             }
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
+            if (g->ahead)
+                prefetch_boxes(g->ahead, &g->q, j->st->depth_test);
         }
         vs = g->vs[lane];
         if (g->q.finished >> lane & 1u) {
@@ -668,7 +694,7 @@ static void raster_job(void *arg, int index, int count)
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
         struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
-        struct setup_group g = {.quad = hgl_box_quad_ok()};
+        struct setup_group g = {.quad = hgl_box_quad_ok(), .ahead = &ctx->fb};
         for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
             const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
             if (j->fused)
