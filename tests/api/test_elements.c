@@ -59,20 +59,26 @@ static void choose(GLuint below)
                 use[nuse++] = idx[t + k];
 }
 
-static unsigned char *draw(bool elements, GLenum itype, const char *threads, GLenum mode,
-                           GLfloat material[4], GLfloat color[4])
+/* The mesh seen from above at an angle, depth-tested and lit by light 0. */
+static void view_mesh(void)
 {
-    setenv("HGL_NUM_THREADS", threads, 1);
-    struct pctx *p = pctx_new(S, S, 24, 0);
     glMatrixMode(GL_PROJECTION);
     glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0);
     glMatrixMode(GL_MODELVIEW);
     glTranslatef(0.0f, 0.0f, -2.5f);
     glRotatef(-40.0f, 1.0f, 0.2f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);
+}
+
+static unsigned char *draw(bool elements, GLenum itype, const char *threads, GLenum mode,
+                           GLfloat material[4], GLfloat color[4])
+{
+    setenv("HGL_NUM_THREADS", threads, 1);
+    struct pctx *p = pctx_new(S, S, 24, 0);
+    view_mesh();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_NORMALIZE);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
@@ -190,14 +196,7 @@ static void test_indices_changed_between_draws(void **state)
             setenv("HGL_NUM_THREADS", threads[t], 1);
             struct pctx *p = pctx_new(S, S, 24, 0);
             unsetenv("HGL_NUM_THREADS");
-            glMatrixMode(GL_PROJECTION);
-            glFrustum(-0.6, 0.6, -0.6, 0.6, 1.0, 10.0);
-            glMatrixMode(GL_MODELVIEW);
-            glTranslatef(0.0f, 0.0f, -2.5f);
-            glRotatef(-40.0f, 1.0f, 0.2f, 0.0f);
-            glEnable(GL_DEPTH_TEST);
-            glEnable(GL_LIGHTING);
-            glEnable(GL_LIGHT0);
+            view_mesh();
             glEnableClientState(GL_VERTEX_ARRAY);
             glEnableClientState(GL_NORMAL_ARRAY);
             glVertexPointer(3, GL_FLOAT, 0, pos);
