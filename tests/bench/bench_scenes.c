@@ -5,6 +5,9 @@
  *   bench --scene NAME [--frames N] [--out FILE.rgba] [--hint nicest|fastest|default]
  *         [--filter nearest|linear|mipmap] [--data DIR]
  *
+ * Without --hint the perspective hint is GL_NICEST (hgl's exact path, the
+ * reference run_bench.py measures the error against); `default` sets no
+ * hint, as a program that never calls glHint.
  * Prints one line "frame_ms: t1 t2 ..." (each frame: clear, draw, glFinish;
  * set-up such as texture upload and geometry generation is not timed), and
  * writes the last frame as raw RGBA (bottom row first) for error analysis.
