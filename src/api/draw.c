@@ -424,26 +424,16 @@ HGL_PREFETCHES void prefetch_prepared_w(struct hgl_prepared *p, bool w)
 }
 
 /* The rows of the small boxes of a group's drawn lanes after the first
- * (which is drawn at once), both ends, in the color buffer and the depth
- * buffer (depth): they are drawn one after the other, each after the
- * one before is done. */
+ * (which is drawn at once), in the color buffer and the depth buffer
+ * (depth): they are drawn one after the other, each after the one before
+ * is done. */
 HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struct hgl_box_quad *q,
                                    bool depth)
 {
-    for (int k = 1; k < 4; k++) {
-        if (!(q->drawn >> k & 1u) || q->y1[k] - q->y0[k] > 16 || q->x1[k] - q->x0[k] > 32)
-            continue;
-        for (int y = q->y0[k]; y < q->y1[k]; y++) {
-            const size_t a = (size_t)y * (size_t)fb->width + (size_t)q->x0[k];
-            const size_t b = a + (size_t)(q->x1[k] - q->x0[k] - 1);
-            if (depth) {
-                __builtin_prefetch(fb->depth + a, 1);
-                __builtin_prefetch(fb->depth + b, 1);
-            }
-            __builtin_prefetch(fb->color + 4 * a, 1);
-            __builtin_prefetch(fb->color + 4 * b, 1);
-        }
-    }
+    for (int k = 1; k < 4; k++)
+        if (q->drawn >> k & 1u)
+            hgl_prefetch_small_rows(fb, (struct hgl_rect){q->x0[k], q->y0[k], q->x1[k], q->y1[k]},
+                                    depth);
 }
 
 /* A chunk's triangles in groups of four from its first (quad: with the

@@ -334,6 +334,34 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
  * inlined early are deleted.  Such functions are inlined always. */
 #define HGL_PREFETCHES static inline __attribute__((always_inline))
 
+/* A small triangle's rows are mostly each a cache line or two of the depth
+ * and color buffers, not yet in cache: ask for all of them in r (not
+ * empty) at once, so that their misses overlap instead of coming row by
+ * row (the depth buffer's where depth). */
+HGL_PREFETCHES void hgl_prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_rect r,
+                                      bool depth)
+{
+    for (int y = r.y0; y < r.y1; y++) {
+        const size_t a = (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        const size_t b = a + (size_t)(r.x1 - r.x0 - 1);
+        if (depth) {
+            __builtin_prefetch(fb->depth + a, 1);
+            __builtin_prefetch(fb->depth + b, 1);
+        }
+        __builtin_prefetch(fb->color + 4 * a, 1);
+        __builtin_prefetch(fb->color + 4 * b, 1);
+    }
+}
+
+/* The same where r is a small box (at most 16 rows of 32 pixels): a
+ * larger one's rows are not read all at once. */
+HGL_PREFETCHES void hgl_prefetch_small_rows(const struct hgl_framebuffer *fb, struct hgl_rect r,
+                                            bool depth)
+{
+    if (r.y1 - r.y0 <= 16 && r.x1 - r.x0 <= 32)
+        hgl_prefetch_rows(fb, r, depth);
+}
+
 /* One fragment at pixel (x, y) with window depth z (in [0, 1]) and color c,
  * through texturing (tc: s/q, t/q and the level of detail), fog (eye: the
  * eye-space position), the alpha, stencil and depth tests, blending and the

@@ -295,24 +295,6 @@ static bool chunk_hidden(const struct hgl_depth_args *d, const struct hgl_kernel
     }
 }
 
-/* A small triangle's rows are mostly each a cache line or two of the depth
- * and color buffers, not yet in cache: ask for all of them in r (not
- * empty) at once, so that their misses overlap instead of coming row by
- * row (the depth buffer's where depth). */
-HGL_PREFETCHES void prefetch_rows(const struct hgl_framebuffer *fb, struct hgl_rect r, bool depth)
-{
-    for (int y = r.y0; y < r.y1; y++) {
-        const size_t a = (size_t)y * (size_t)fb->width + (size_t)r.x0;
-        const size_t b = a + (size_t)(r.x1 - r.x0 - 1);
-        if (depth) {
-            __builtin_prefetch(fb->depth + a, 1);
-            __builtin_prefetch(fb->depth + b, 1);
-        }
-        __builtin_prefetch(fb->color + 4 * a, 1);
-        __builtin_prefetch(fb->color + 4 * b, 1);
-    }
-}
-
 /* The color stage's c0, d1 and d2 from triangle p's vertex colors. */
 static inline void color_deltas(const struct hgl_prepared *p, struct hgl_color_args *cc)
 {
@@ -405,8 +387,7 @@ static inline void raster_body(const struct tri_ctx *t, const bool depth, const 
     }
 
     const int px0 = t->x0, px1 = t->x1, py0 = t->y0, py1 = t->y1;
-    if (py1 - py0 <= 16 && px1 - px0 <= 32)
-        prefetch_rows(fb, (struct hgl_rect){px0, py0, px1, py1}, depth);
+    hgl_prefetch_small_rows(fb, (struct hgl_rect){px0, py0, px1, py1}, depth);
     struct span_cache cache = {.seg = -1};
     for (int y = py0; y < py1; y++) {
         const double py = y + 0.5;
@@ -949,7 +930,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
      * and the color writes would wait for them row by row.  (Untextured, a
      * mesh's next triangle mostly finds them in the cache, and asking cost
      * more than it saved: bunny 2.4% slower with it.) */
-    prefetch_rows(fb, r, pl->depth);
+    hgl_prefetch_rows(fb, r, pl->depth);
     if (!pl->k->tiny(&b, dp, fb->depth, NULL, NULL, stride, pass))
         return false;
     struct hgl_ftex_args fa;
