@@ -268,7 +268,7 @@ struct hgl_context {
     /* the indices elem_remap was last made from (a copy: the client may
      * change its array between calls), and the vertices it names */
     void *elem_seen;
-    size_t cap_elem_seen, elem_seen_bytes, elem_seen_count, elem_seen_nv;
+    size_t cap_elem_seen, elem_seen_count, elem_seen_nv;
     GLenum elem_seen_type;
 
     /* Vertex arrays */

@@ -840,7 +840,7 @@ static bool indices_seen(const struct hgl_context *ctx, const void *indices, GLe
 {
     return ctx->elem_seen_count == count && count > 0 && ctx->elem_seen_type == itype &&
            count <= ctx->cap_elem_remap &&
-           memcmp(ctx->elem_seen, indices, ctx->elem_seen_bytes) == 0;
+           memcmp(ctx->elem_seen, indices, count * type_size(itype)) == 0;
 }
 
 /* The post-transform vertex cache of glDrawElements: each index's vertex
@@ -882,7 +882,6 @@ static bool draw_unique(struct hgl_context *ctx, enum hgl_prim prim, size_t coun
     }
     if (bytes <= ctx->cap_elem_seen) {
         memcpy(ctx->elem_seen, indices, bytes);
-        ctx->elem_seen_bytes = bytes;
         ctx->elem_seen_count = count;
         ctx->elem_seen_nv = nv;
         ctx->elem_seen_type = itype;
