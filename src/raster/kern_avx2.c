@@ -491,31 +491,38 @@ ftex_lin_pixels(const struct hgl_teximage *im, __m256 s, __m256 t, unsigned few,
     }
 }
 
-/* hgl_ftex_finish's l1 and l2 at steps fi of chunk c (smooth color):
- * the edges over their sum, which is 1 throughout when c->affine. */
+/* A vector's values of hgl_ftex_chunk, lane by lane: a chunk's own in every
+ * lane (ftex_avx2), or each lane its own row's (ftex_box_avx2). */
+struct ftex_lanes {
+    __m256 sp, tp, qp, S0, S1, T0, T1, Q0, Q1, lam;
+    __m256 e[3], a[3];
+};
+
+/* hgl_ftex_finish's l1 and l2 at steps fi (smooth color): the edges over
+ * their sum, which is 1 throughout when affine. */
 AVX2 __attribute__((always_inline)) static inline void
-ftex_bary_avx2(const struct hgl_ftex_chunk *c, __m256 fi, __m256 *l1, __m256 *l2)
+ftex_bary_avx2(const struct ftex_lanes *v, bool affine, __m256 fi, __m256 *l1, __m256 *l2)
 {
-    const __m256 E1 = _mm256_add_ps(_mm256_set1_ps(c->e[1]), _mm256_mul_ps(_mm256_set1_ps(c->a[1]), fi));
-    const __m256 E2 = _mm256_add_ps(_mm256_set1_ps(c->e[2]), _mm256_mul_ps(_mm256_set1_ps(c->a[2]), fi));
+    const __m256 E1 = _mm256_add_ps(v->e[1], _mm256_mul_ps(v->a[1], fi));
+    const __m256 E2 = _mm256_add_ps(v->e[2], _mm256_mul_ps(v->a[2], fi));
     *l1 = E1;
     *l2 = E2;
-    if (!c->affine) {
-        const __m256 E0 = _mm256_add_ps(_mm256_set1_ps(c->e[0]), _mm256_mul_ps(_mm256_set1_ps(c->a[0]), fi));
+    if (!affine) {
+        const __m256 E0 = _mm256_add_ps(v->e[0], _mm256_mul_ps(v->a[0], fi));
         const __m256 inv = _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_add_ps(_mm256_add_ps(E0, E1), E2));
         *l1 = _mm256_mul_ps(E1, inv);
         *l2 = _mm256_mul_ps(E2, inv);
     }
 }
 
-/* The rest of ftex_avx2's vector for the lanes of mask few (at most two)
- * under GL_LINEAR within the levels, pixel by pixel, each pixel's four
- * channels a vector: the same operations per channel as the eight-lane
- * code, from its coordinates ss, tt, its fractions fv between the levels
- * and its steps fi. */
-AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c,
-                             struct hgl_ftex_levels L, __m256 ss, __m256 tt, __m256 fv, __m256 fi,
-                             unsigned few, uint8_t *rgba)
+/* The rest of a vector for the lanes of mask few (at most two) under
+ * GL_LINEAR within the levels, pixel by pixel, each pixel's four channels a
+ * vector: the same operations per channel as the eight-lane code, from its
+ * coordinates ss, tt, its fractions fv between the levels and its
+ * barycentrics l1, l2 (smooth); lane j to out + 4 j. */
+AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, struct hgl_ftex_levels L, __m256 ss,
+                             __m256 tt, __m256 fv, __m256 v1, __m256 v2, unsigned few,
+                             uint8_t *out)
 {
     const struct hgl_sampler *sm = f->sm;
     const __m256 one = _mm256_set1_ps(1.0f);
@@ -528,8 +535,6 @@ AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_fte
         _mm256_storeu_ps(nf, _mm256_sub_ps(one, fv));
     }
     if (f->smooth) {
-        __m256 v1, v2;
-        ftex_bary_avx2(c, fi, &v1, &v2);
         _mm256_storeu_ps(l1, v1);
         _mm256_storeu_ps(l2, v2);
     }
@@ -549,7 +554,7 @@ AVX2 static void ftex_sparse(const struct hgl_ftex_args *f, const struct hgl_fte
         y = _mm_add_ps(y, _mm_set1_ps(0.5f));
         y = _mm_max_ps(y, _mm_setzero_ps());
         y = _mm_min_ps(y, _mm_set1_ps(255.0f));
-        store4(rgba + 4 * j, _mm_cvttps_epi32(y));
+        store4(out + 4 * j, _mm_cvttps_epi32(y));
     }
 }
 
@@ -605,16 +610,133 @@ AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
     hgl_ftex_setup_sampler(f, c);
 }
 
+/* What ftex_vector did with its vector. */
+enum ftex_done {
+    FTEX_PX,   /* the eight pixels' colors are in *px */
+    FTEX_OUT,  /* the active lanes went one by one to out + 4 j (ftex_sparse) */
+    FTEX_EACH, /* nothing: the active lanes sample different levels (see
+                * hgl_ftex_agree), and are to be done pixel by pixel */
+};
+
+/* The stage for the active lanes am (coverage bytes cv) of a vector of
+ * steps fi whose chunk values are v, lane by lane; c has the sampler's
+ * values and affine (the same in every lane).  full: all eight lanes are
+ * active and v the same in each (ftex_texels4). */
+AVX2 __attribute__((always_inline)) static inline enum ftex_done
+ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const struct ftex_lanes *v,
+            __m256 fi, int am, const uint8_t *cv, bool full, uint8_t *out, __m256i *px)
+{
+    const struct hgl_sampler *sm = f->sm;
+    const __m256 one = _mm256_set1_ps(1.0f);
+    /* hgl_ftex_coords */
+    const __m256 sp = _mm256_add_ps(v->sp, _mm256_mul_ps(v->S0, fi));
+    const __m256 tp = _mm256_add_ps(v->tp, _mm256_mul_ps(v->T0, fi));
+    __m256 ss = sp, tt = tp, l = v->lam;
+    if (!c->affine) {
+        const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
+        const __m256 qp = _mm256_add_ps(v->qp, _mm256_mul_ps(v->Q0, fi));
+        const __m256 iq = _mm256_div_ps(one, qp);
+        ss = _mm256_mul_ps(sp, iq);
+        tt = _mm256_mul_ps(tp, iq);
+        const __m256 ux = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->S0, _mm256_mul_ps(ss, v->Q0)), iq), W);
+        const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->S1, _mm256_mul_ps(ss, v->Q1)), iq), W);
+        const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->T0, _mm256_mul_ps(tt, v->Q0)), iq), H);
+        const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->T1, _mm256_mul_ps(tt, v->Q1)), iq), H);
+        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+        l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+        l = _mm256_max_ps(l, _mm256_set1_ps(c->lmin));
+        l = _mm256_min_ps(l, _mm256_set1_ps(c->lmax));
+    }
+    /* The levels: hgl_ftex_choose's answer for the whole vector when every
+     * active lane magnifies, or (*_MIPMAP_LINEAR) every active lane blends
+     * the same two levels; else lane by lane, and one vector only when the
+     * lanes agree. */
+    const __m256 fl = _mm256_floor_ps(l);
+    __m256 fv = _mm256_setzero_ps();
+    struct hgl_ftex_levels L;
+    if ((_mm256_movemask_ps(_mm256_cmp_ps(l, _mm256_set1_ps(c->cmag), _CMP_GT_OQ)) & am) == 0) {
+        L = (struct hgl_ftex_levels){sm->base_level, sm->base_level, 0.0f,
+                                     sm->mag_filter == HGL_FILTER_LINEAR};
+    } else {
+        float lam[8], fls[8];
+        _mm256_storeu_ps(lam, l);
+        _mm256_storeu_ps(fls, fl);
+        const int first = __builtin_ctz((unsigned)am);
+        const bool mipl = sm->min_filter == HGL_FILTER_NEAREST_MIPMAP_LINEAR ||
+                          sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+        const __m256 above = _mm256_and_ps(
+            _mm256_cmp_ps(l, _mm256_set1_ps(c->cmag), _CMP_GT_OQ),
+            _mm256_cmp_ps(l, _mm256_set1_ps((float)(sm->max_level - sm->base_level)), _CMP_LT_OQ));
+        const __m256 samefl = _mm256_cmp_ps(fl, _mm256_set1_ps(fls[first]), _CMP_EQ_OQ);
+        if (mipl && (_mm256_movemask_ps(_mm256_and_ps(above, samefl)) & am) == am) {
+            const int d = sm->base_level + (int)fls[first];
+            L = (struct hgl_ftex_levels){d, d + 1, 0.0f, sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
+            fv = _mm256_sub_ps(l, fl);
+        } else {
+            float fr[8];
+            if (!hgl_ftex_agree(sm, c, lam, cv, 8, first, &L, fr))
+                return FTEX_EACH;
+            fv = _mm256_loadu_ps(fr);
+        }
+    }
+    __m256 l1 = _mm256_setzero_ps(), l2 = l1;
+    if (f->smooth)
+        ftex_bary_avx2(v, c->affine, fi, &l1, &l2);
+    /* (the lanes to fetch one by one: at most two) */
+    const unsigned few = __builtin_popcount((unsigned)am) <= 2 ? (unsigned)am : 0u;
+    if (few && L.lin) {
+        ftex_sparse(f, L, ss, tt, fv, l1, l2, few, out);
+        return FTEX_OUT;
+    }
+    __m256 T[4];
+    ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, full, few, T);
+    if (L.la != L.lb) {
+        const __m256 nf = _mm256_sub_ps(one, fv);
+        __m256 U[4];
+        ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, full, few, U);
+        for (int k = 0; k < 4; k++)
+            T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fv, U[k]));
+    }
+    /* hgl_ftex_finish */
+    __m256i ch[4];
+    for (int k = 0; k < 4; k++) {
+        __m256 y = T[k];
+        if (!f->replace) {
+            __m256 cf = _mm256_set1_ps(f->c0[k]);
+            if (f->smooth)
+                cf = _mm256_add_ps(_mm256_add_ps(cf, _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
+                                   _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
+            y = _mm256_mul_ps(cf, y);
+        }
+        y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
+        y = _mm256_max_ps(y, _mm256_setzero_ps());
+        y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
+        ch[k] = _mm256_cvttps_epi32(y);
+    }
+    *px = _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
+                          _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+    return FTEX_PX;
+}
+
 AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov,
                            uint8_t *rgba)
 {
     struct hgl_ftex_chunk c;
     ftex_setup_avx2(f, x0, &c);
-    const struct hgl_sampler *sm = f->sm;
+    const struct ftex_lanes v = {_mm256_set1_ps(c.sp),
+                                 _mm256_set1_ps(c.tp),
+                                 _mm256_set1_ps(c.qp),
+                                 _mm256_set1_ps(c.S0),
+                                 _mm256_set1_ps(c.S1),
+                                 _mm256_set1_ps(c.T0),
+                                 _mm256_set1_ps(c.T1),
+                                 _mm256_set1_ps(c.Q0),
+                                 _mm256_set1_ps(c.Q1),
+                                 _mm256_set1_ps(c.lam),
+                                 {_mm256_set1_ps(c.e[0]), _mm256_set1_ps(c.e[1]), _mm256_set1_ps(c.e[2])},
+                                 {_mm256_set1_ps(c.a[0]), _mm256_set1_ps(c.a[1]), _mm256_set1_ps(c.a[2])}};
     const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
-    const __m256 S0 = _mm256_set1_ps(c.S0), S1 = _mm256_set1_ps(c.S1), T0 = _mm256_set1_ps(c.T0),
-                 T1 = _mm256_set1_ps(c.T1), Q0 = _mm256_set1_ps(c.Q0), Q1 = _mm256_set1_ps(c.Q1);
-    const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h), one = _mm256_set1_ps(1.0f);
     for (int i = 0; i < n; i += 8) {
         uint8_t cv[8];
         hgl_cov_lanes8(cv, cov + i, n - i);
@@ -624,99 +746,14 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
             continue;
         const __m256i act = _mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)cv)),
                                                _mm256_setzero_si256());
-        const __m256 fi = _mm256_add_ps(_mm256_set1_ps((float)(c.off + i)), lanes);
-        /* hgl_ftex_coords */
-        const __m256 sp = _mm256_add_ps(_mm256_set1_ps(c.sp), _mm256_mul_ps(S0, fi));
-        const __m256 tp = _mm256_add_ps(_mm256_set1_ps(c.tp), _mm256_mul_ps(T0, fi));
-        __m256 ss = sp, tt = tp, l = _mm256_set1_ps(c.lam);
-        if (!c.affine) {
-            const __m256 qp = _mm256_add_ps(_mm256_set1_ps(c.qp), _mm256_mul_ps(Q0, fi));
-            const __m256 iq = _mm256_div_ps(one, qp);
-            ss = _mm256_mul_ps(sp, iq);
-            tt = _mm256_mul_ps(tp, iq);
-            const __m256 ux = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S0, _mm256_mul_ps(ss, Q0)), iq), W);
-            const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(S1, _mm256_mul_ps(ss, Q1)), iq), W);
-            const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T0, _mm256_mul_ps(tt, Q0)), iq), H);
-            const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(T1, _mm256_mul_ps(tt, Q1)), iq), H);
-            const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
-            const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
-            l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
-            l = _mm256_max_ps(l, _mm256_set1_ps(c.lmin));
-            l = _mm256_min_ps(l, _mm256_set1_ps(c.lmax));
-        }
-        /* The levels: hgl_ftex_choose's answer for the whole vector when
-         * every active lane magnifies, or (*_MIPMAP_LINEAR) every active
-         * lane blends the same two levels; else lane by lane, and one
-         * vector only when the lanes agree. */
         const int am = _mm256_movemask_ps(_mm256_castsi256_ps(act));
-        const __m256 fl = _mm256_floor_ps(l);
-        __m256 fv = _mm256_setzero_ps();
-        struct hgl_ftex_levels L;
-        if ((_mm256_movemask_ps(_mm256_cmp_ps(l, _mm256_set1_ps(c.cmag), _CMP_GT_OQ)) & am) == 0) {
-            L = (struct hgl_ftex_levels){sm->base_level, sm->base_level, 0.0f,
-                                         sm->mag_filter == HGL_FILTER_LINEAR};
-        } else {
-            float lam[8], fls[8];
-            _mm256_storeu_ps(lam, l);
-            _mm256_storeu_ps(fls, fl);
-            const int first = __builtin_ctz((unsigned)am);
-            const bool mipl = sm->min_filter == HGL_FILTER_NEAREST_MIPMAP_LINEAR ||
-                              sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
-            const __m256 above = _mm256_and_ps(
-                _mm256_cmp_ps(l, _mm256_set1_ps(c.cmag), _CMP_GT_OQ),
-                _mm256_cmp_ps(l, _mm256_set1_ps((float)(sm->max_level - sm->base_level)), _CMP_LT_OQ));
-            const __m256 samefl = _mm256_cmp_ps(fl, _mm256_set1_ps(fls[first]), _CMP_EQ_OQ);
-            if (mipl && (_mm256_movemask_ps(_mm256_and_ps(above, samefl)) & am) == am) {
-                const int d = sm->base_level + (int)fls[first];
-                L = (struct hgl_ftex_levels){d, d + 1, 0.0f,
-                                             sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR};
-                fv = _mm256_sub_ps(l, fl);
-            } else {
-                float fr[8];
-                if (!hgl_ftex_agree(sm, &c, lam, cv, 8, first, &L, fr)) {
-                    hgl_ftex_each(f, &c, i, cv, 8, rgba);
-                    continue;
-                }
-                fv = _mm256_loadu_ps(fr);
-            }
-        }
-        __m256 T[4];
-        /* (the lanes to fetch one by one: at most two) */
-        const unsigned few = __builtin_popcount((unsigned)am) <= 2 ? (unsigned)am : 0u;
-        if (few && L.lin) {
-            ftex_sparse(f, &c, L, ss, tt, fv, fi, few, rgba + 4 * i);
+        const __m256 fi = _mm256_add_ps(_mm256_set1_ps((float)(c.off + i)), lanes);
+        __m256i px;
+        const enum ftex_done done = ftex_vector(f, &c, &v, fi, am, cv, am == 0xff, rgba + 4 * i, &px);
+        if (done == FTEX_EACH)
+            hgl_ftex_each(f, &c, i, cv, 8, rgba);
+        if (done != FTEX_PX)
             continue;
-        }
-        ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, am == 0xff, few, T);
-        if (L.la != L.lb) {
-            const __m256 nf = _mm256_sub_ps(one, fv);
-            __m256 U[4];
-            ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, am == 0xff, few, U);
-            for (int k = 0; k < 4; k++)
-                T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fv, U[k]));
-        }
-        /* hgl_ftex_finish */
-        __m256 l1 = _mm256_setzero_ps(), l2 = l1;
-        if (f->smooth)
-            ftex_bary_avx2(&c, fi, &l1, &l2);
-        __m256i ch[4];
-        for (int k = 0; k < 4; k++) {
-            __m256 y = T[k];
-            if (!f->replace) {
-                __m256 cf = _mm256_set1_ps(f->c0[k]);
-                if (f->smooth)
-                    cf = _mm256_add_ps(_mm256_add_ps(cf, _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
-                                       _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
-                y = _mm256_mul_ps(cf, y);
-            }
-            y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
-            y = _mm256_max_ps(y, _mm256_setzero_ps());
-            y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
-            ch[k] = _mm256_cvttps_epi32(y);
-        }
-        const __m256i px = _mm256_or_si256(
-            _mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
-            _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
         /* (a masked store is slow on some CPUs: eight pixels of the chunk
          * are this thread's to write back as they were where inactive; past
          * the chunk's end, its active pixels one by one) */
@@ -726,13 +763,154 @@ AVX2 static void ftex_avx2(const struct hgl_ftex_args *f, int x0, int n, const u
         } else if (n - i >= 8) {
             _mm256_storeu_si256(dst, _mm256_blendv_epi8(_mm256_loadu_si256(dst), px, act));
         } else {
-            uint32_t v[8];
-            _mm256_storeu_si256((__m256i *)(void *)v, px);
+            uint32_t w[8];
+            _mm256_storeu_si256((__m256i *)(void *)w, px);
             for (unsigned m = (unsigned)am; m; m &= m - 1) {
                 const int j = __builtin_ctz(m);
-                memcpy(rgba + 4 * (i + j), &v[j], 4);
+                memcpy(rgba + 4 * (i + j), &w[j], 4);
             }
         }
+    }
+}
+
+/* hgl_ftex_scale of four doubles. */
+AVX2 static inline __m256d ftex_scale4(__m256d v)
+{
+    const __m256d one = _mm256_set1_pd(1.0), inv = _mm256_div_pd(one, v);
+    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    const __m256d big = _mm256_set1_pd(DBL_MAX);
+    const __m256d ok = _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_NEQ_OQ),
+                      _mm256_cmp_pd(_mm256_and_pd(v, abs), big, _CMP_LE_OQ)),
+        _mm256_cmp_pd(_mm256_and_pd(inv, abs), big, _CMP_LE_OQ));
+    return _mm256_blendv_pd(one, inv, ok);
+}
+
+/* hgl_ftex_setup's values for rows j0 .. j0 + 3 of box b, whose chunks
+ * start at the group's first pixel px (see struct ftex_lanes): o[0 .. 8] sp,
+ * tp, qp, S0, S1, T0, T1, Q0, Q1, o[9 .. 11] e, o[12 .. 14] a, a row a lane,
+ * from the same double operations as hgl_ftex_setup with the row's values
+ * of hgl_ftex_rows. */
+AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
+                                       double px, int j0, __m128 o[15])
+{
+    const __m256d py = _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + j0)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+    const __m256d sp = _mm256_add_pd(_mm256_set1_pd(f->S[0] * px),
+                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->S[1]), py), _mm256_set1_pd(b->S2)));
+    const __m256d tp = _mm256_add_pd(_mm256_set1_pd(f->T[0] * px),
+                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2)));
+    const __m256d qp = _mm256_add_pd(_mm256_set1_pd(f->Q[0] * px),
+                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->Q[1]), py), _mm256_set1_pd(b->Q2)));
+    const __m256d nq = ftex_scale4(qp);
+    o[0] = ftex_to_float4(_mm256_mul_pd(sp, nq));
+    o[1] = ftex_to_float4(_mm256_mul_pd(tp, nq));
+    o[2] = ftex_to_float4(_mm256_mul_pd(qp, nq));
+    const double planes[6] = {f->S[0], f->S[1], f->T[0], f->T[1], f->Q[0], f->Q[1]};
+    for (int k = 0; k < 6; k++)
+        o[3 + k] = ftex_to_float4(_mm256_mul_pd(_mm256_set1_pd(planes[k]), nq));
+    if (!f->smooth) {
+        for (int k = 9; k < 15; k++)
+            o[k] = _mm_setzero_ps();
+        return;
+    }
+    __m256d E[3];
+    for (int k = 0; k < 3; k++)
+        E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
+                             _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
+    const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
+    for (int k = 0; k < 3; k++) {
+        o[9 + k] = ftex_to_float4(_mm256_mul_pd(E[k], ne));
+        o[12 + k] = ftex_to_float4(_mm256_mul_pd(_mm256_set1_pd(f->a[k]), ne));
+    }
+}
+
+/* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
+ * lane, and the box's pixels that passed packed eight to a vector, each
+ * lane its row's values (no row's vector left mostly empty, as rows of a
+ * few pixels would leave it).  A box across two groups goes row by row. */
+AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
+                               size_t stride)
+{
+    const int base = b->x0 & ~(HGL_CHUNK - 1);
+    if (((b->x0 + b->w - 1) & ~(HGL_CHUNK - 1)) != base) {
+        hgl_ftex_rows(ftex_avx2, f, b, color, stride);
+        return;
+    }
+    /* the pixels: row and column, padded to a whole vector with the first */
+    uint8_t pr[HGL_TINY_W * HGL_TINY_H + 8], pc[HGL_TINY_W * HGL_TINY_H + 8];
+    int np = 0;
+    for (int j = 0; j < b->h; j++)
+        for (unsigned m = b->pass[j]; m; m &= m - 1) {
+            pr[np] = (uint8_t)j;
+            pc[np++] = (uint8_t)__builtin_ctz(m);
+        }
+    if (!np)
+        return;
+    for (int k = np; k < ((np + 7) & ~7); k++) {
+        pr[k] = pr[0];
+        pc[k] = pc[0];
+    }
+    /* the rows' values */
+    struct hgl_ftex_chunk c;
+    c.off = b->x0 - base;
+    hgl_ftex_setup_fields(f, &c);
+    __m128 lo[15], hi[15];
+    ftex_box_rows4(f, b, base + 0.5, 0, lo);
+    if (b->h > 4)
+        ftex_box_rows4(f, b, base + 0.5, 4, hi);
+    __m256 rv[15];
+    for (int k = 0; k < 15; k++)
+        rv[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo[k]), b->h > 4 ? hi[k] : lo[k], 1);
+    __m256 lam = _mm256_setzero_ps();
+    if (c.affine) { /* hgl_ftex_setup_sampler's level of detail, a row a lane */
+        const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h);
+        const __m256 ux = _mm256_mul_ps(rv[3], W), uy = _mm256_mul_ps(rv[4], W);
+        const __m256 vx = _mm256_mul_ps(rv[5], H), vy = _mm256_mul_ps(rv[6], H);
+        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+        lam = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+        lam = _mm256_max_ps(lam, _mm256_set1_ps(c.lmin));
+        lam = _mm256_min_ps(lam, _mm256_set1_ps(c.lmax));
+    }
+    static const uint8_t ones[8] = {1, 1, 1, 1, 1, 1, 1, 1};
+    for (int q = 0; q < np; q += 8) {
+        const int cnt = np - q < 8 ? np - q : 8;
+        const __m256i row = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pr + q)));
+        const __m256i col = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pc + q)));
+        struct ftex_lanes v;
+        __m256 *vv[15] = {&v.sp, &v.tp, &v.qp, &v.S0, &v.S1, &v.T0, &v.T1, &v.Q0, &v.Q1,
+                          &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
+        for (int k = 0; k < 15; k++)
+            *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
+        v.lam = _mm256_permutevar8x32_ps(lam, row);
+        const __m256 fi = _mm256_cvtepi32_ps(_mm256_add_epi32(col, _mm256_set1_epi32(c.off)));
+        uint8_t cv[8];
+        hgl_cov_lanes8(cv, ones, cnt);
+        uint32_t out[8];
+        __m256i px;
+        const enum ftex_done done =
+            ftex_vector(f, &c, &v, fi, (1 << cnt) - 1, cv, false, (uint8_t *)out, &px);
+        if (done == FTEX_EACH) {
+            /* pixel by pixel, each with its row's chunk */
+            float rows[16][8];
+            for (int k = 0; k < 15; k++)
+                _mm256_storeu_ps(rows[k], rv[k]);
+            _mm256_storeu_ps(rows[15], lam);
+            for (int k = 0; k < cnt; k++) {
+                const int j = pr[q + k];
+                struct hgl_ftex_chunk rc = c;
+                float *const fld[16] = {&rc.sp, &rc.tp, &rc.qp, &rc.S0, &rc.S1, &rc.T0, &rc.T1, &rc.Q0,
+                                        &rc.Q1, &rc.e[0], &rc.e[1], &rc.e[2], &rc.a[0], &rc.a[1], &rc.a[2],
+                                        &rc.lam};
+                for (int m = 0; m < 16; m++)
+                    *fld[m] = rows[m][j];
+                hgl_ftex_pixel(f, &rc, pc[q + k], (uint8_t *)&out[k]);
+            }
+        } else if (done == FTEX_PX) {
+            _mm256_storeu_si256((__m256i *)(void *)out, px);
+        }
+        for (int k = 0; k < cnt; k++)
+            memcpy(color + 4 * ((size_t)(b->y0 + pr[q + k]) * stride + (size_t)(b->x0 + pc[q + k])), &out[k], 4);
     }
 }
 
@@ -861,5 +1039,6 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
 
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
                                              color_avx2,  zrange_avx2, bilinear_avx2,
-                                             trilinear_avx2, ftex_avx2, tiny_avx2};
+                                             trilinear_avx2, ftex_avx2, tiny_avx2,
+                                             ftex_box_avx2};
 #endif

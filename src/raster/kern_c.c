@@ -63,6 +63,12 @@ bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, u
     return hgl_ref_tiny(b, d, zbuf, c, rgba, stride, pass);
 }
 
+static void ftex_box_c(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
+                       size_t stride)
+{
+    hgl_ftex_rows(hgl_ftex_c, f, b, color, stride);
+}
+
 const struct hgl_kernels hgl_kernels_c = {"c",        cov_c,          depth_c,
                                           color_c,    zrange_c,       hgl_bilinear_c,
-                                          hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c};
+                                          hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c, ftex_box_c};

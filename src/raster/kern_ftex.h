@@ -123,9 +123,9 @@ static inline float hgl_ftex_lambda(const struct hgl_ftex_chunk *c, float ux, fl
     return l < c->lmax ? l : c->lmax;
 }
 
-/* The rest of hgl_ftex_setup, from the sampler and the planes' steps
- * (the SIMD setups share it). */
-static inline void hgl_ftex_setup_sampler(const struct hgl_ftex_args *f, struct hgl_ftex_chunk *c)
+/* The values of hgl_ftex_chunk that come from the sampler and f->affine
+ * alone, the same for every chunk. */
+static inline void hgl_ftex_setup_fields(const struct hgl_ftex_args *f, struct hgl_ftex_chunk *c)
 {
     const struct hgl_sampler *sm = f->sm;
     c->w = (float)sm->level[sm->base_level].width;
@@ -134,6 +134,13 @@ static inline void hgl_ftex_setup_sampler(const struct hgl_ftex_args *f, struct 
     c->lmax = hgl_to_float(sm->max_lod);
     c->cmag = (float)hgl_texture_mag_c(sm);
     c->affine = f->affine;
+}
+
+/* The rest of hgl_ftex_setup, from the sampler and the planes' steps
+ * (the SIMD setups share it). */
+static inline void hgl_ftex_setup_sampler(const struct hgl_ftex_args *f, struct hgl_ftex_chunk *c)
+{
+    hgl_ftex_setup_fields(f, c);
     c->lam = 0.0f;
     if (f->affine) { /* the derivatives of hgl_ftex_coords with Q_x = Q_y = 0, q = 1 */
         c->lam = hgl_ftex_lambda(c, c->S0 * c->w, c->S1 * c->w, c->T0 * c->h, c->T1 * c->h);
@@ -346,6 +353,35 @@ static inline void hgl_ftex_each(const struct hgl_ftex_args *f, const struct hgl
     for (int j = 0; j < lanes; j++)
         if (cv[j])
             hgl_ftex_pixel(f, c, i + j, rgba + 4 * (i + j));
+}
+
+/* hgl_kernels.ftex_box row by row, each row's chunks through ftex. */
+typedef void (*hgl_ftex_fn)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov,
+                            uint8_t *rgba);
+static inline void hgl_ftex_rows(hgl_ftex_fn ftex, struct hgl_ftex_args *f,
+                                 const struct hgl_ftex_box *b, uint8_t *color, size_t stride)
+{
+    const int x1 = b->x0 + b->w, split = (b->x0 & ~(HGL_CHUNK - 1)) + HGL_CHUNK;
+    const int n0 = split < x1 ? split - b->x0 : b->w; /* (the first group's part) */
+    for (int j = 0; j < b->h; j++) {
+        const unsigned m = b->pass[j];
+        if (!m)
+            continue;
+        const double py = (b->y0 + j) + 0.5;
+        f->rs = f->S[1] * py + b->S2;
+        f->rt = f->T[1] * py + b->T2;
+        f->rq = f->Q[1] * py + b->Q2;
+        for (int k = 0; k < 3; k++)
+            f->r[k] = b->eb[k] * py + b->ec[k];
+        uint8_t cov[HGL_TINY_W];
+        for (int i = 0; i < HGL_TINY_W; i++)
+            cov[i] = (uint8_t)(m >> i & 1u);
+        uint8_t *out = color + 4 * ((size_t)(b->y0 + j) * stride + (size_t)b->x0);
+        if (m & ((1u << n0) - 1u))
+            ftex(f, b->x0, n0, cov, out);
+        if (n0 < b->w && m >> n0)
+            ftex(f, split, b->w - n0, cov + n0, out + 4 * (size_t)n0);
+    }
 }
 
 #endif

@@ -90,6 +90,21 @@ struct hgl_ftex_args {
     float c0[4], d1[4], d2[4];
 };
 
+/* The float texture stage (hgl_ftex_args) over a small triangle's box: the
+ * pixels (x0 + i, y0 + j) with bit i of pass[j] set, for rows 0 <= j < h
+ * and columns 0 <= i < w (w <= HGL_TINY_W, h <= HGL_TINY_H), each textured
+ * exactly as ftex textures it in its row's chunk (the part of the row in
+ * one aligned group of HGL_CHUNK pixels), with the row's values rs = S[1]
+ * (y + 1/2) + S2 (T, Q likewise) and r[k] = eb[k] (y + 1/2) + ec[k] in f
+ * (whose own rs, rt, rq and r are not read, and are left as some row's);
+ * written to color + 4 (y stride + x), nothing else. */
+struct hgl_ftex_box {
+    int x0, y0, w, h;
+    const unsigned *pass;
+    double S2, T2, Q2;     /* the texture planes' constant terms */
+    double eb[3], ec[3];   /* the edges' y and constant terms */
+};
+
 /* A small triangle's box at once: rows y0 .. y0 + h - 1 and columns x0 ..
  * x0 + w - 1 (1 <= w <= HGL_TINY_W, 1 <= h <= HGL_TINY_H) of its setup's edges e (the rows of
  * hgl_tri_setup's e: (a, b, c) each), bands and depth plane z.  Each row
@@ -123,6 +138,8 @@ struct hgl_kernels {
     void (*ftex)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
     bool (*tiny)(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                  const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass);
+    void (*ftex_box)(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
+                     size_t stride);
 };
 
 extern const struct hgl_kernels hgl_kernels_c;

@@ -884,17 +884,6 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                                      st->depth_write};
 }
 
-/* The coverage bytes of an 8-bit row mask: lanes_of[m][i] = m >> i & 1. */
-#define LANES1(m) {(m) & 1, (m) >> 1 & 1, (m) >> 2 & 1, (m) >> 3 & 1, \
-                   (m) >> 4 & 1, (m) >> 5 & 1, (m) >> 6 & 1, (m) >> 7 & 1}
-#define LANES2(m) LANES1(m), LANES1((m) + 1)
-#define LANES4(m) LANES2(m), LANES2((m) + 2)
-#define LANES8(m) LANES4(m), LANES4((m) + 4)
-#define LANES16(m) LANES8(m), LANES8((m) + 8)
-#define LANES32(m) LANES16(m), LANES16((m) + 16)
-#define LANES64(m) LANES32(m), LANES32((m) + 32)
-static const uint8_t lanes_of[256][8] = {LANES64(0), LANES64(64), LANES64(128), LANES64(192)};
-_Static_assert(HGL_TINY_W == 8, "a tiny box's row is the 8 bits of lanes_of");
 
 /* hgl_raster_planned's part r (not empty) of a small triangle through the
  * tiny stage (and the texture stage after it): false, nothing drawn, when
@@ -924,8 +913,8 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         return pl->k->tiny(&b, dp, fb->depth, &cc, fb->color, stride, pass);
     }
     /* textured: the coverage and depth of the box, then the texture stage
-     * row by row, in the rows' chunks (an aligned group of HGL_CHUNK pixels
-     * each), as the pixel loop has them.  The rows' lines are asked for
+     * over the pixels that passed (kernels.h, hgl_ftex_box: the values the
+     * pixel loop's chunks would give them).  The rows' lines are asked for
      * first, as the pixel loop does: the texture stage between the depth
      * and the color writes would wait for them row by row.  (Untextured, a
      * mesh's next triangle mostly finds them in the cache, and asking cost
@@ -935,24 +924,10 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         return false;
     struct hgl_ftex_args fa;
     ftex_args(pl->st, p, p->smooth, &fa);
-    const int split = (r.x0 & ~(HGL_CHUNK - 1)) + HGL_CHUNK; /* (the next group's first pixel) */
-    for (int j = 0; j < b.h; j++) {
-        if (!pass[j])
-            continue;
-        const double py = (r.y0 + j) + 0.5;
-        fa.rs = p->S[1] * py + p->S[2];
-        fa.rt = p->T[1] * py + p->T[2];
-        fa.rq = p->Q[1] * py + p->Q[2];
-        for (int k = 0; k < 3; k++)
-            fa.r[k] = tri->e[k][1] * py + tri->e[k][2];
-        const uint8_t *cov = lanes_of[pass[j]];
-        uint8_t *out = fb->color + 4 * ((size_t)(r.y0 + j) * stride);
-        const int n0 = split < r.x1 ? split - r.x0 : b.w;
-        if (pass[j] & ((1u << n0) - 1u))
-            pl->k->ftex(&fa, r.x0, n0, cov, out + 4 * (size_t)r.x0);
-        if (n0 < b.w && pass[j] >> n0)
-            pl->k->ftex(&fa, split, b.w - n0, cov + n0, out + 4 * (size_t)split);
-    }
+    const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, p->S[2], p->T[2], p->Q[2],
+                                        {tri->e[0][1], tri->e[1][1], tri->e[2][1]},
+                                        {tri->e[0][2], tri->e[1][2], tri->e[2][2]}};
+    pl->k->ftex_box(&fa, &tb, fb->color, stride);
     return true;
 }
 

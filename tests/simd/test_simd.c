@@ -363,6 +363,72 @@ static void check_ftex(const struct hgl_kernels *k)
 }
 
 
+/* The texture stage over a small triangle's box (hgl_kernels.ftex_box), in
+ * every implementation including the plain C one, against each of its
+ * pixels textured alone through the plain C stage (a chunk of one pixel,
+ * with its row's values computed here): a pixel's value does not depend on
+ * the chunk it is in, so this is what the box must give.  Boxes of every
+ * size up to 8 x 8, some across two aligned groups, with few or many pixels
+ * a row; nothing else of the buffer written. */
+static void check_ftex_box(const struct hgl_kernels *k)
+{
+    static uint8_t texels[128 * 64 * 4];
+    for (size_t i = 0; i < sizeof texels; i++)
+        texels[i] = (uint8_t)next();
+    enum { BW = 300, BH = 20 };
+    static uint8_t want[BW * BH * 4], got[BW * BH * 4];
+    int straddled = 0, pixels = 0;
+    for (int it = 0; it < 20000; it++) {
+        const struct hgl_sampler sm = ftex_sampler(texels);
+        struct hgl_ftex_args a;
+        ftex_random_args(&a, &sm);
+        if (it % 16 == 0) { /* q 1 everywhere, as check_ftex has it */
+            a.Q[0] = a.Q[1] = 0.0;
+            a.rq = 1.0;
+            a.S[1] = (next() % 2 ? 1.0 : -1.0) * FLT_MAX;
+        }
+        unsigned pass[HGL_TINY_H] = {0};
+        struct hgl_ftex_box b = {0, (int)(next() % (BH - HGL_TINY_H)), 1 + (int)(next() % HGL_TINY_W),
+                                 1 + (int)(next() % HGL_TINY_H), pass, a.rs, a.rt, a.rq,
+                                 {0, 0, 0}, {a.r[0], a.r[1], a.r[2]}};
+        /* (a third of the boxes across a group's end) */
+        b.x0 = it % 3 == 0 ? 4 * HGL_CHUNK - (int)(next() % (unsigned)b.w) : (int)(next() % (BW - HGL_TINY_W));
+        straddled += b.x0 / HGL_CHUNK != (b.x0 + b.w - 1) / HGL_CHUNK;
+        for (int e = 0; e < 3; e++)
+            b.eb[e] = (urand() * 2 - 1) * 4;
+        const int density = (int)(next() % 4);
+        for (int j = 0; j < b.h; j++)
+            for (int i = 0; i < b.w; i++)
+                if (density == 3 ? next() % 8 != 0 : next() % 8 < (unsigned)(1 + density))
+                    pass[j] |= 1u << i;
+        memset(want, 0x5a, sizeof want);
+        memset(got, 0x5a, sizeof got);
+        struct hgl_ftex_args r = a;
+        for (int j = 0; j < b.h; j++) {
+            const double py = (b.y0 + j) + 0.5;
+            r.rs = a.S[1] * py + b.S2;
+            r.rt = a.T[1] * py + b.T2;
+            r.rq = a.Q[1] * py + b.Q2;
+            for (int e = 0; e < 3; e++)
+                r.r[e] = b.eb[e] * py + b.ec[e];
+            for (int i = 0; i < b.w; i++) {
+                if (!(pass[j] >> i & 1u))
+                    continue;
+                const uint8_t one = 1;
+                const int x = b.x0 + i;
+                hgl_kernels_c.ftex(&r, x, 1, &one, want + 4 * ((size_t)(b.y0 + j) * BW + (size_t)x));
+                pixels++;
+            }
+        }
+        struct hgl_ftex_args f = a;
+        k->ftex_box(&f, &b, got, BW);
+        assert_memory_equal(want, got, sizeof want);
+    }
+    print_message("simd %s: ftex boxes: %d pixels, %d boxes across two groups\n", k->name, pixels,
+                  straddled);
+    assert_true(straddled > 3000 && pixels > 100000);
+}
+
 /* The plain C single-precision texture stage against the exact formulas
  * computed here in long double, where its float arithmetic may differ by
  * at most one step: GL_LINEAR in one level (continuous in s and t, so a
@@ -472,9 +538,11 @@ static void test_kernels_identical(void **state)
         check_tiny(k);
         check_texture(k);
         check_ftex(k);
+        check_ftex_box(k);
         tried++;
     }
     print_message("simd: compared %d SIMD implementation(s) with the plain C one\n", tried);
+    check_ftex_box(&hgl_kernels_c);
 #if defined(__x86_64__)
     assert_true(tried >= 1); /* SSE2 is part of x86-64 */
 #endif
