@@ -382,10 +382,16 @@ static void check_ftex_box(const struct hgl_kernels *k)
         const struct hgl_sampler sm = ftex_sampler(texels);
         struct hgl_ftex_args a;
         ftex_random_args(&a, &sm);
-        if (it % 16 == 0) { /* q 1 everywhere, as check_ftex has it */
+        if (it % 16 == 0) { /* q 1 everywhere and a plane at the float range's edge, as in check_ftex */
+            static const double edge[] = {FLT_MAX, FLT_MAX * (1.0 + 0x1p-30), FLT_MAX * (1.0 + 0x1p-23)};
+            const double e = (next() % 2 ? 1.0 : -1.0) * edge[next() % 3];
             a.Q[0] = a.Q[1] = 0.0;
             a.rq = 1.0;
-            a.S[1] = (next() % 2 ? 1.0 : -1.0) * FLT_MAX;
+            switch (next() % 3) {
+            case 0: a.S[1] = e; break;
+            case 1: a.T[0] = e; break;
+            default: a.S[0] = a.S[1] = 0.0; a.rs = e; break;
+            }
         }
         unsigned pass[HGL_TINY_H] = {0};
         struct hgl_ftex_box b = {0, (int)(next() % (BH - HGL_TINY_H)), 1 + (int)(next() % HGL_TINY_W),
