@@ -836,20 +836,29 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
         hgl_ftex_rows(ftex_avx2, f, b, color, stride);
         return;
     }
-    /* the pixels: row and column, padded to a whole vector with the first */
+    /* the pixels: row and column, a row's eight bytes at a time (the
+     * columns of its mask from those of its two halves), padded to a whole
+     * vector with the first */
+    static const uint32_t nib[16] = {0,          0,          1,          0x100,
+                                     2,          0x200,      0x201,      0x20100,
+                                     3,          0x300,      0x301,      0x30100,
+                                     0x302,      0x30200,    0x30201,    0x3020100};
+    _Static_assert(HGL_TINY_W == 8, "a row's columns are eight bytes");
     uint8_t pr[HGL_TINY_W * HGL_TINY_H + 8], pc[HGL_TINY_W * HGL_TINY_H + 8];
     int np = 0;
-    for (int j = 0; j < b->h; j++)
-        for (unsigned m = b->pass[j]; m; m &= m - 1) {
-            pr[np] = (uint8_t)j;
-            pc[np++] = (uint8_t)__builtin_ctz(m);
-        }
+    for (int j = 0; j < b->h; j++) {
+        const unsigned m = b->pass[j], lo = m & 15u, nl = (unsigned)__builtin_popcount(lo);
+        const uint64_t cols = nib[lo] | (uint64_t)(nib[m >> 4] + 0x04040404u) << (8 * nl);
+        const uint64_t rows = (uint64_t)j * 0x0101010101010101u;
+        memcpy(pc + np, &cols, 8);
+        memcpy(pr + np, &rows, 8);
+        np += __builtin_popcount(m);
+    }
     if (!np)
         return;
-    for (int k = np; k < ((np + 7) & ~7); k++) {
-        pr[k] = pr[0];
-        pc[k] = pc[0];
-    }
+    const uint64_t r0 = pr[0] * 0x0101010101010101u, c0 = pc[0] * 0x0101010101010101u;
+    memcpy(pr + np, &r0, 8);
+    memcpy(pc + np, &c0, 8);
     /* the rows' values */
     struct hgl_ftex_chunk c;
     c.off = b->x0 - base;
