@@ -681,6 +681,13 @@ static void raster_job(void *arg, int index, int count)
     (void)index;
     struct hgl_raster_plan plan; /* (the batch's state and framebuffer) */
     hgl_raster_plan(&plan, j->st, &ctx->fb);
+    /* (small textured boxes' pixels held back by the texture stage: this
+     * thread's, written by the end of the run) */
+    struct hgl_ftex_queue held;
+    if (plan.tiny_tex) {
+        memset(&held, 0, sizeof held);
+        plan.queue = &held;
+    }
     if (count == 1) { /* one thread: set up and draw each in turn */
         struct hgl_prepared p;
         struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
@@ -694,6 +701,7 @@ static void raster_job(void *arg, int index, int count)
                     hgl_raster_planned(&plan, &p,
                                        (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
         }
+        hgl_raster_flush(&plan);
         return;
     }
     const int tw = ctx->fb.tiles_x, nt = ctx->fb.tiles_x * ctx->fb.tiles_y;
@@ -726,6 +734,7 @@ static void raster_job(void *arg, int index, int count)
             hgl_raster_planned(&plan, &ctx->batch_prep[order[k]], r);
         }
     }
+    hgl_raster_flush(&plan);
 }
 
 /* GL_TRIANGLES of one batch (seq) in one run of the pool: the vertices

@@ -622,13 +622,12 @@ enum ftex_done {
  * steps fi whose chunk values are v, lane by lane; c has the sampler's
  * values and affine (the same in every lane).  full: all eight lanes are
  * active and v the same in each (ftex_texels4). */
-AVX2 __attribute__((always_inline)) static inline enum ftex_done
-ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const struct ftex_lanes *v,
-            __m256 fi, int am, const uint8_t *cv, bool full, uint8_t *out, __m256i *px)
+/* hgl_ftex_coords at steps fi: s/q, t/q and the clamped level of detail. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_coords_avx2(const struct hgl_ftex_chunk *c, const struct ftex_lanes *v, __m256 fi, __m256 *s,
+                 __m256 *t, __m256 *lam)
 {
-    const struct hgl_sampler *sm = f->sm;
     const __m256 one = _mm256_set1_ps(1.0f);
-    /* hgl_ftex_coords */
     const __m256 sp = _mm256_add_ps(v->sp, _mm256_mul_ps(v->S0, fi));
     const __m256 tp = _mm256_add_ps(v->tp, _mm256_mul_ps(v->T0, fi));
     __m256 ss = sp, tt = tp, l = v->lam;
@@ -648,6 +647,19 @@ ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const
         l = _mm256_max_ps(l, _mm256_set1_ps(c->lmin));
         l = _mm256_min_ps(l, _mm256_set1_ps(c->lmax));
     }
+    *s = ss;
+    *t = tt;
+    *lam = l;
+}
+
+AVX2 __attribute__((always_inline)) static inline enum ftex_done
+ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const struct ftex_lanes *v,
+            __m256 fi, int am, const uint8_t *cv, bool full, uint8_t *out, __m256i *px)
+{
+    const struct hgl_sampler *sm = f->sm;
+    const __m256 one = _mm256_set1_ps(1.0f);
+    __m256 ss, tt, l;
+    ftex_coords_avx2(c, v, fi, &ss, &tt, &l);
     /* The levels: hgl_ftex_choose's answer for the whole vector when every
      * active lane magnifies, or (*_MIPMAP_LINEAR) every active lane blends
      * the same two levels; else lane by lane, and one vector only when the
@@ -824,15 +836,289 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
     }
 }
 
+/* --- pixels held back (hgl_ftex_queue), textured eight at a time */
+
+/* The 64-bit lanes of the level offsets P0 (levels 0 .. 3 from the base)
+ * and P1 (4 .. 7) picked by the levels l (0 .. 7) of four lanes. */
+AVX2 static inline __m256i ftex_pick64(__m256i P0, __m256i P1, __m256i l)
+{
+    const __m256i two = _mm256_slli_epi64(_mm256_and_si256(l, _mm256_set1_epi64x(3)), 1);
+    const __m256i idx = _mm256_or_si256(two, _mm256_slli_epi64(_mm256_add_epi64(two, _mm256_set1_epi64x(1)), 32));
+    return _mm256_blendv_epi8(_mm256_permutevar8x32_epi32(P0, idx), _mm256_permutevar8x32_epi32(P1, idx),
+                              _mm256_cmpgt_epi64(l, _mm256_set1_epi64x(3)));
+}
+
+/* The texel at offset at (texels) of each lane's level, whose byte offset
+ * from base is rel[0] (lanes 0 .. 3) or rel[1] (4 .. 7). */
+AVX2 static inline __m256i ftex_gather_lanes(const int *base, const __m256i rel[2], __m256i at)
+{
+    const __m256i a0 = _mm256_add_epi64(rel[0], _mm256_slli_epi64(_mm256_cvtepu32_epi64(_mm256_castsi256_si128(at)), 2));
+    const __m256i a1 = _mm256_add_epi64(rel[1], _mm256_slli_epi64(_mm256_cvtepu32_epi64(_mm256_extracti128_si256(at, 1)), 2));
+    return _mm256_set_m128i(_mm256_i64gather_epi32(base, a1, 1), _mm256_i64gather_epi32(base, a0, 1));
+}
+
+/* ftex_sample_avx2 with each lane in its own level, base level + li
+ * (0 <= li < q->nlev): the same operations on the lane's level's sizes. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s, __m256 t,
+                  __m256 out[4])
+{
+    const __m256i m8 = _mm256_set1_epi32(0xff), one = _mm256_set1_epi32(1);
+    const __m256 W = _mm256_permutevar8x32_ps(_mm256_loadu_ps(q->lfw), li);
+    const __m256 H = _mm256_permutevar8x32_ps(_mm256_loadu_ps(q->lfh), li);
+    const __m256i mw = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)q->lmw), li);
+    const __m256i mh = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)q->lmh), li);
+    const __m256i sh = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)q->lsh), li);
+    const __m256i P0 = _mm256_loadu_si256((const __m256i *)(const void *)q->lrel);
+    const __m256i P1 = _mm256_loadu_si256((const __m256i *)(const void *)(q->lrel + 4));
+    const __m256i rel[2] = {ftex_pick64(P0, P1, _mm256_cvtepi32_epi64(_mm256_castsi256_si128(li))),
+                            ftex_pick64(P0, P1, _mm256_cvtepi32_epi64(_mm256_extracti128_si256(li, 1)))};
+    const int *base = (const int *)(const void *)q->sm->level[q->sm->base_level].texels;
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
+    if (!lin) {
+        const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
+        const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
+        const __m256i g = ftex_gather_lanes(base, rel, _mm256_add_epi32(_mm256_sllv_epi32(y, sh), x));
+        for (int k = 0; k < 4; k++)
+            out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
+        return;
+    }
+    /* ftex_lattice and ftex_lattice_at */
+    const __m256 half = _mm256_set1_ps(0.5f), fone = _mm256_set1_ps(1.0f);
+    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
+    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
+    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
+    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
+    const __m256 nal = _mm256_sub_ps(fone, al), nbe = _mm256_sub_ps(fone, be);
+    const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
+    const __m256 w01 = _mm256_mul_ps(nal, be), w11 = _mm256_mul_ps(al, be);
+    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(_mm256_add_epi32(i0, one), mw);
+    const __m256i y0 = _mm256_sllv_epi32(_mm256_and_si256(j0, mh), sh);
+    const __m256i y1 = _mm256_sllv_epi32(_mm256_and_si256(_mm256_add_epi32(j0, one), mh), sh);
+    const __m256i g00 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y0, x0));
+    const __m256i g10 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y0, x1));
+    const __m256i g01 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y1, x0));
+    const __m256i g11 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y1, x1));
+    for (int k = 0; k < 4; k++) {
+        const __m256 t00 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g00, 8 * k), m8));
+        const __m256 t10 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g10, 8 * k), m8));
+        const __m256 t01 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g01, 8 * k), m8));
+        const __m256 t11 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g11, 8 * k), m8));
+        out[k] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w00, t00), _mm256_mul_ps(w10, t10)),
+                                             _mm256_mul_ps(w01, t01)),
+                               _mm256_mul_ps(w11, t11));
+    }
+}
+
+/* hgl_ftex_finish's environment and rounding of the filtered texel T
+ * with the fragment color cf, one pixel. */
+static inline void ftex_env1(bool replace, const float T[4], const float cf[4], uint8_t *out)
+{
+    for (int k = 0; k < 4; k++) {
+        float y = (replace ? T[k] : cf[k] * T[k]) + 0.5f;
+        y = y > 0.0f ? y : 0.0f;
+        y = y < 255.0f ? y : 255.0f;
+        out[k] = (uint8_t)(int)y;
+    }
+}
+
+/* The held pixels 0 .. 7 of q whose lanes are set in am: the rest of
+ * hgl_ftex_pixel from their coordinates, levels of detail and colors. */
+AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
+{
+    const struct hgl_sampler *sm = q->sm;
+    const __m256 s = _mm256_loadu_ps(q->s), t = _mm256_loadu_ps(q->t), l = _mm256_loadu_ps(q->lam);
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    /* hgl_ftex_choose lane by lane */
+    const int b = sm->base_level, qd = sm->max_level;
+    const __m256 minify = _mm256_cmp_ps(l, _mm256_set1_ps(q->cmag), _CMP_GT_OQ);
+    __m256i la = _mm256_set1_epi32(b), lb = la;
+    __m256 fr = zero;
+    bool linmin;
+    switch (sm->min_filter) {
+    case HGL_FILTER_NEAREST:
+    case HGL_FILTER_LINEAR:
+        linmin = sm->min_filter == HGL_FILTER_LINEAR;
+        break;
+    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
+    case HGL_FILTER_LINEAR_MIPMAP_NEAREST: {
+        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+        const __m256i dc = _mm256_add_epi32(_mm256_cvttps_epi32(_mm256_ceil_ps(_mm256_sub_ps(l, _mm256_set1_ps(0.5f)))),
+                                            _mm256_set1_epi32(b));
+        const __m256 within = _mm256_cmp_ps(l, _mm256_set1_ps((float)(qd - b) + 0.5f), _CMP_LE_OQ);
+        /* (a lane that minifies has l > 0, so that at l <= 1/2 ceil(l - 1/2)
+         * is 0 and dc the base level, as hgl_ftex_choose has it) */
+        la = lb = _mm256_blendv_epi8(_mm256_set1_epi32(qd), dc, _mm256_castps_si256(within));
+        break;
+    }
+    default: {
+        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+        const __m256 last = _mm256_cmp_ps(l, _mm256_set1_ps((float)(qd - b)), _CMP_GE_OQ);
+        const __m256 fl = _mm256_floor_ps(l);
+        const __m256i d = _mm256_add_epi32(_mm256_cvttps_epi32(fl), _mm256_set1_epi32(b));
+        la = _mm256_blendv_epi8(d, _mm256_set1_epi32(qd), _mm256_castps_si256(last));
+        lb = _mm256_blendv_epi8(_mm256_add_epi32(d, _mm256_set1_epi32(1)), _mm256_set1_epi32(qd),
+                                _mm256_castps_si256(last));
+        fr = _mm256_andnot_ps(last, _mm256_sub_ps(l, fl));
+        break;
+    }
+    }
+    const __m256i mini = _mm256_castps_si256(minify);
+    la = _mm256_blendv_epi8(_mm256_set1_epi32(b), la, mini);
+    lb = _mm256_blendv_epi8(_mm256_set1_epi32(b), lb, mini);
+    fr = _mm256_and_ps(fr, minify);
+    const bool linmag = sm->mag_filter == HGL_FILTER_LINEAR;
+    const int mn = _mm256_movemask_ps(minify) & am;
+    const __m256i ia = _mm256_sub_epi32(la, _mm256_set1_epi32(b)), ib = _mm256_sub_epi32(lb, _mm256_set1_epi32(b));
+    const __m256i top = _mm256_set1_epi32(q->nlev - 1);
+    const int far = _mm256_movemask_ps(_mm256_castsi256_ps(
+                        _mm256_or_si256(_mm256_cmpgt_epi32(ia, top), _mm256_cmpgt_epi32(ib, top)))) & am;
+    float cf[4][8];
+    for (int k = 0; k < 4; k++)
+        memcpy(cf[k], q->cf[k], sizeof cf[k]);
+    if (far || (mn && mn != am && linmag != linmin)) {
+        /* (levels past the table's eight, or lanes filtered both ways: one
+         * by one, as hgl_ftex_pixel) */
+        const struct hgl_ftex_chunk c = {.cmag = q->cmag};
+        for (unsigned m = (unsigned)am; m; m &= m - 1) {
+            const int j = __builtin_ctz(m);
+            const struct hgl_ftex_levels lv = hgl_ftex_choose(sm, &c, q->lam[j]);
+            float A[4], B[4], col[4];
+            hgl_ftex_sample(&sm->level[lv.la], lv.lin, q->s[j], q->t[j], A);
+            if (lv.la != lv.lb) {
+                hgl_ftex_sample(&sm->level[lv.lb], lv.lin, q->s[j], q->t[j], B);
+                for (int k = 0; k < 4; k++)
+                    A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
+            }
+            for (int k = 0; k < 4; k++)
+                col[k] = cf[k][j];
+            ftex_env1(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
+        }
+        return;
+    }
+    const bool lin = mn ? linmin : linmag;
+    /* one level for every lane where they agree (ftex_sample_avx2), else
+     * each its own */
+    int la0[8], lb0[8];
+    _mm256_storeu_si256((__m256i *)(void *)la0, la);
+    _mm256_storeu_si256((__m256i *)(void *)lb0, lb);
+    const int first = __builtin_ctz((unsigned)am);
+    const int same = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_and_si256(
+        _mm256_cmpeq_epi32(la, _mm256_set1_epi32(la0[first])), _mm256_cmpeq_epi32(lb, _mm256_set1_epi32(lb0[first])))));
+    const int two = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(la, lb))) & am;
+    __m256 T[4];
+    if ((same & am) == am) {
+        ftex_sample_avx2(&sm->level[la0[first]], lin, s, t, false, 0u, T);
+        if (la0[first] != lb0[first]) {
+            __m256 U[4];
+            ftex_sample_avx2(&sm->level[lb0[first]], lin, s, t, false, 0u, U);
+            for (int k = 0; k < 4; k++)
+                T[k] = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, fr), T[k]), _mm256_mul_ps(fr, U[k]));
+        }
+    } else {
+        ftex_sample_lanes(q, lin, ia, s, t, T);
+        if (two != am) { /* (where a lane has one level, its fraction is 0: A again) */
+            __m256 U[4];
+            ftex_sample_lanes(q, lin, ib, s, t, U);
+            for (int k = 0; k < 4; k++)
+                T[k] = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, fr), T[k]), _mm256_mul_ps(fr, U[k]));
+        }
+    }
+    /* hgl_ftex_finish's environment */
+    __m256i ch[4];
+    for (int k = 0; k < 4; k++) {
+        __m256 y = T[k];
+        if (!q->replace)
+            y = _mm256_mul_ps(_mm256_loadu_ps(cf[k]), y);
+        y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
+        y = _mm256_max_ps(y, zero);
+        y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
+        ch[k] = _mm256_cvttps_epi32(y);
+    }
+    const __m256i px = _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
+                                       _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+    uint32_t w[8];
+    _mm256_storeu_si256((__m256i *)(void *)w, px);
+    for (unsigned m = (unsigned)am; m; m &= m - 1) {
+        const int j = __builtin_ctz(m);
+        memcpy(q->color + 4 * (size_t)q->at[j], &w[j], 4);
+    }
+}
+
+/* hgl_kernels.ftex_flush. */
+AVX2 static void ftex_flush_avx2(struct hgl_ftex_queue *q)
+{
+    if (q->n > 0)
+        ftex_held(q, (1 << q->n) - 1);
+    q->n = 0;
+}
+
+/* q ready for pixels of f's sampler and environment into color (stride
+ * pixels a row): the pixels held for others written first. */
+AVX2 static void ftex_queue_for(struct hgl_ftex_queue *q, const struct hgl_ftex_args *f,
+                                uint8_t *color, size_t stride)
+{
+    if (q->sm == f->sm && q->replace == f->replace && q->color == color && q->stride == stride)
+        return;
+    ftex_flush_avx2(q);
+    const struct hgl_sampler *sm = f->sm;
+    q->sm = sm;
+    q->replace = f->replace;
+    q->color = color;
+    q->stride = stride;
+    q->cmag = (float)hgl_texture_mag_c(sm);
+    const int b = sm->base_level;
+    q->nlev = sm->max_level - b + 1 < 8 ? sm->max_level - b + 1 : 8;
+    for (int i = 0; i < 8; i++) {
+        const struct hgl_teximage *im = &sm->level[b + (i < q->nlev ? i : 0)];
+        q->lw[i] = im->width;
+        q->lh[i] = im->height;
+        q->lmw[i] = im->width - 1;
+        q->lmh[i] = im->height - 1;
+        q->lsh[i] = __builtin_ctz((unsigned)im->width);
+        q->lfw[i] = (float)im->width;
+        q->lfh[i] = (float)im->height;
+        q->lrel[i] = (int64_t)((uintptr_t)im->texels - (uintptr_t)sm->level[b].texels);
+    }
+}
+
+/* Pixels to hold: the cnt lanes of s, t, l, cf at places at; eight at a
+ * time textured from the first held. */
+AVX2 static inline void ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l,
+                                  const __m256 cf[4], __m256i at)
+{
+    const int n = q->n;
+    _mm256_storeu_ps(q->s + n, s);
+    _mm256_storeu_ps(q->t + n, t);
+    _mm256_storeu_ps(q->lam + n, l);
+    for (int k = 0; k < 4; k++)
+        _mm256_storeu_ps(q->cf[k] + n, cf[k]);
+    _mm256_storeu_si256((__m256i *)(void *)(q->at + n), at);
+    q->n = n + cnt;
+    if (q->n < 8)
+        return;
+    ftex_held(q, 0xff);
+    q->n -= 8; /* (fewer than 8 left: moved to the front) */
+    _mm256_storeu_ps(q->s, _mm256_loadu_ps(q->s + 8));
+    _mm256_storeu_ps(q->t, _mm256_loadu_ps(q->t + 8));
+    _mm256_storeu_ps(q->lam, _mm256_loadu_ps(q->lam + 8));
+    for (int k = 0; k < 4; k++)
+        _mm256_storeu_ps(q->cf[k], _mm256_loadu_ps(q->cf[k] + 8));
+    _mm256_storeu_si256((__m256i *)(void *)q->at, _mm256_loadu_si256((const __m256i *)(const void *)(q->at + 8)));
+}
+
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
  * lane its row's values (no row's vector left mostly empty, as rows of a
  * few pixels would leave it).  A box across two groups goes row by row. */
 AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
-                               size_t stride)
+                               size_t stride, struct hgl_ftex_queue *q)
 {
     const int base = b->x0 & ~(HGL_CHUNK - 1);
     if (((b->x0 + b->w - 1) & ~(HGL_CHUNK - 1)) != base) {
+        if (q)
+            ftex_flush_avx2(q); /* (what came before is written before) */
         hgl_ftex_rows(ftex_avx2, f, b, color, stride);
         return;
     }
@@ -881,11 +1167,13 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
         lam = _mm256_max_ps(lam, _mm256_set1_ps(c.lmin));
         lam = _mm256_min_ps(lam, _mm256_set1_ps(c.lmax));
     }
+    if (q)
+        ftex_queue_for(q, f, color, stride);
     static const uint8_t ones[8] = {1, 1, 1, 1, 1, 1, 1, 1};
-    for (int q = 0; q < np; q += 8) {
-        const int cnt = np - q < 8 ? np - q : 8;
-        const __m256i row = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pr + q)));
-        const __m256i col = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pc + q)));
+    for (int i = 0; i < np; i += 8) {
+        const int cnt = np - i < 8 ? np - i : 8;
+        const __m256i row = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pr + i)));
+        const __m256i col = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pc + i)));
         struct ftex_lanes v;
         __m256 *vv[15] = {&v.sp, &v.tp, &v.qp, &v.S0, &v.S1, &v.T0, &v.T1, &v.Q0, &v.Q1,
                           &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
@@ -893,6 +1181,24 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
             *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
         v.lam = _mm256_permutevar8x32_ps(lam, row);
         const __m256 fi = _mm256_cvtepi32_ps(_mm256_add_epi32(col, _mm256_set1_epi32(c.off)));
+        if (q) { /* the coordinates, the level of detail and the color, held */
+            __m256 ss, tt, l, cf[4];
+            ftex_coords_avx2(&c, &v, fi, &ss, &tt, &l);
+            __m256 l1 = _mm256_setzero_ps(), l2 = l1;
+            if (f->smooth && !f->replace)
+                ftex_bary_avx2(&v, c.affine, fi, &l1, &l2);
+            for (int k = 0; k < 4; k++) {
+                cf[k] = _mm256_set1_ps(f->c0[k]);
+                if (f->smooth && !f->replace)
+                    cf[k] = _mm256_add_ps(_mm256_add_ps(cf[k], _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
+                                          _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
+            }
+            const __m256i at = _mm256_add_epi32(
+                _mm256_mullo_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(b->y0)), _mm256_set1_epi32((int)stride)),
+                _mm256_add_epi32(col, _mm256_set1_epi32(b->x0)));
+            ftex_hold(q, cnt, ss, tt, l, cf, at);
+            continue;
+        }
         uint8_t cv[8];
         hgl_cov_lanes8(cv, ones, cnt);
         uint32_t out[8];
@@ -906,20 +1212,20 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
                 _mm256_storeu_ps(rows[k], rv[k]);
             _mm256_storeu_ps(rows[15], lam);
             for (int k = 0; k < cnt; k++) {
-                const int j = pr[q + k];
+                const int j = pr[i + k];
                 struct hgl_ftex_chunk rc = c;
                 float *const fld[16] = {&rc.sp, &rc.tp, &rc.qp, &rc.S0, &rc.S1, &rc.T0, &rc.T1, &rc.Q0,
                                         &rc.Q1, &rc.e[0], &rc.e[1], &rc.e[2], &rc.a[0], &rc.a[1], &rc.a[2],
                                         &rc.lam};
                 for (int m = 0; m < 16; m++)
                     *fld[m] = rows[m][j];
-                hgl_ftex_pixel(f, &rc, pc[q + k], (uint8_t *)&out[k]);
+                hgl_ftex_pixel(f, &rc, pc[i + k], (uint8_t *)&out[k]);
             }
         } else if (done == FTEX_PX) {
             _mm256_storeu_si256((__m256i *)(void *)out, px);
         }
         for (int k = 0; k < cnt; k++)
-            memcpy(color + 4 * ((size_t)(b->y0 + pr[q + k]) * stride + (size_t)(b->x0 + pc[q + k])), &out[k], 4);
+            memcpy(color + 4 * ((size_t)(b->y0 + pr[i + k]) * stride + (size_t)(b->x0 + pc[i + k])), &out[k], 4);
     }
 }
 
@@ -1049,5 +1355,5 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
                                              color_avx2,  zrange_avx2, bilinear_avx2,
                                              trilinear_avx2, ftex_avx2, tiny_avx2,
-                                             ftex_box_avx2};
+                                             ftex_box_avx2, ftex_flush_avx2};
 #endif

@@ -64,11 +64,18 @@ bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, u
 }
 
 static void ftex_box_c(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
-                       size_t stride)
+                       size_t stride, struct hgl_ftex_queue *q)
 {
+    (void)q; /* (nothing held: written at once) */
     hgl_ftex_rows(hgl_ftex_c, f, b, color, stride);
+}
+
+void hgl_ftex_flush_none(struct hgl_ftex_queue *q)
+{
+    (void)q;
 }
 
 const struct hgl_kernels hgl_kernels_c = {"c",        cov_c,          depth_c,
                                           color_c,    zrange_c,       hgl_bilinear_c,
-                                          hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c, ftex_box_c};
+                                          hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c, ftex_box_c,
+                                          hgl_ftex_flush_none};

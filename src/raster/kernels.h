@@ -105,6 +105,34 @@ struct hgl_ftex_box {
     double eb[3], ec[3];   /* the edges' y and constant terms */
 };
 
+/* Pixels of boxes (ftex_box) whose texturing an implementation holds back,
+ * to texture them eight at a time across boxes (a small triangle's box
+ * mostly has two or three that pass): those of one thread, whose
+ * color-buffer pixels no other thread writes until ftex_flush.  Each
+ * pixel's value is the one ftex_box would write at once; they are written
+ * in the order they came, so where boxes overlap the last one's stays.
+ * Zeroed before the first use; an implementation keeps what it needs in
+ * it.  The values as they are after the coordinates, the level of detail
+ * and the fragment's color (kern_ftex.h) are computed. */
+#define HGL_FTEX_HELD 24
+struct hgl_ftex_queue {
+    int n;                              /* pixels held */
+    const struct hgl_sampler *sm;       /* theirs (NULL: none yet) */
+    bool replace;
+    uint8_t *color;                     /* their buffer, stride pixels a row */
+    size_t stride;
+    float cmag;
+    /* the levels from the base level on, eight of them (kern_avx2.c) */
+    int32_t lw[8], lh[8], lmw[8], lmh[8], lsh[8];
+    float lfw[8], lfh[8];
+    int64_t lrel[8];                    /* byte offsets from the base level's texels */
+    int nlev;
+    /* the held pixels: coordinates, level of detail, fragment color
+     * (0..1 each channel) and place (y stride + x) */
+    float s[HGL_FTEX_HELD], t[HGL_FTEX_HELD], lam[HGL_FTEX_HELD], cf[4][HGL_FTEX_HELD];
+    uint32_t at[HGL_FTEX_HELD];
+};
+
 /* A small triangle's box at once: rows y0 .. y0 + h - 1 and columns x0 ..
  * x0 + w - 1 (1 <= w <= HGL_TINY_W, 1 <= h <= HGL_TINY_H) of its setup's edges e (the rows of
  * hgl_tri_setup's e: (a, b, c) each), bands and depth plane z.  Each row
@@ -138,8 +166,11 @@ struct hgl_kernels {
     void (*ftex)(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
     bool (*tiny)(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                  const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass);
+    /* q NULL: the box's pixels written at once; else some may be held in q
+     * (hgl_ftex_queue) until ftex_flush(q) writes them. */
     void (*ftex_box)(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
-                     size_t stride);
+                     size_t stride, struct hgl_ftex_queue *q);
+    void (*ftex_flush)(struct hgl_ftex_queue *q);
 };
 
 extern const struct hgl_kernels hgl_kernels_c;
@@ -151,6 +182,8 @@ void hgl_trilinear_c(const struct hgl_teximage *a, const struct hgl_teximage *b,
 void hgl_ftex_c(const struct hgl_ftex_args *f, int x0, int n, const uint8_t *cov, uint8_t *rgba);
 bool hgl_tiny_c(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                 const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass);
+/* ftex_flush of an implementation that holds nothing. */
+void hgl_ftex_flush_none(struct hgl_ftex_queue *q);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;

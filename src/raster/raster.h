@@ -321,6 +321,11 @@ struct hgl_raster_plan {
     bool tiny_tex;      /* ... its depth there, then the float texture stage */
     unsigned touch;     /* the buffers whose deferred clears a triangle resolves */
     struct hgl_depth_args da; /* the depth stage's arguments but the triangle's */
+    /* Where the texture stage may hold pixels of small boxes back (NULL:
+     * none; hgl_raster_plan leaves it so), for one thread whose pixels
+     * they are: written by hgl_raster_flush, and before any other part
+     * is drawn with the plan. */
+    struct hgl_ftex_queue *queue;
 };
 void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *st,
                      struct hgl_framebuffer *fb);
@@ -329,6 +334,8 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
 extern bool hgl_raster_tiny_on;
 void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
                         struct hgl_rect r);
+/* The pixels pl->queue holds, written. */
+void hgl_raster_flush(const struct hgl_raster_plan *pl);
 /* The prefetch builtin has no effect GCC knows of: a function of prefetches
  * alone passes for one without effects, and its calls that were not
  * inlined early are deleted.  Such functions are inlined always. */

@@ -829,6 +829,7 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
     pl->st = st;
     pl->fb = fb;
     pl->k = hgl_kernels();
+    pl->queue = NULL;
     const bool depth = st->depth_test && fb->depth;
     const bool tex = st->sampler != NULL;
     const bool ops = st->alpha_test || st->stencil_test || st->blend || st->logic_op || st->fog;
@@ -927,8 +928,14 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, p->S[2], p->T[2], p->Q[2],
                                         {tri->e[0][1], tri->e[1][1], tri->e[2][1]},
                                         {tri->e[0][2], tri->e[1][2], tri->e[2][2]}};
-    pl->k->ftex_box(&fa, &tb, fb->color, stride);
+    pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
     return true;
+}
+
+void hgl_raster_flush(const struct hgl_raster_plan *pl)
+{
+    if (pl->queue && pl->queue->n)
+        pl->k->ftex_flush(pl->queue);
 }
 
 void hgl_raster_prepared(const struct hgl_raster_state *st, struct hgl_framebuffer *fb,
@@ -967,6 +974,7 @@ void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepa
         if (raster_tiny(pl, p, r))
             return;
     }
+    hgl_raster_flush(pl); /* (the pixels held are written before this part's) */
     struct tri_ctx t = {pl, st, fb, &p->tri, p, 0, 0, 0, 0, false, false, pl->k};
     const bool depth = pl->depth;
     const raster_fn fn = raster_fns[pl->variant + (p->smooth ? 4u : 0u)];

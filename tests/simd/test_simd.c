@@ -363,76 +363,125 @@ static void check_ftex(const struct hgl_kernels *k)
 }
 
 
-/* The texture stage over a small triangle's box (hgl_kernels.ftex_box), in
- * every implementation including the plain C one, against each of its
- * pixels textured alone through the plain C stage (a chunk of one pixel,
- * with its row's values computed here): a pixel's value does not depend on
- * the chunk it is in, so this is what the box must give.  Boxes of every
- * size up to 8 x 8, some across two aligned groups, with few or many pixels
- * a row; nothing else of the buffer written. */
+/* A random box for the texture stage (hgl_kernels.ftex_box) at (x0, y0) of
+ * a buffer bw pixels wide, with planes a (some at the float range's edge,
+ * as in check_ftex), edges and pixels: few or many a row. */
+enum { BW = 300, BH = 20 };
+static void ftex_random_box(struct hgl_ftex_args *a, const struct hgl_sampler *sm, int x0, int y0, int w,
+                            int h, unsigned pass[HGL_TINY_H], struct hgl_ftex_box *b)
+{
+    ftex_random_args(a, sm);
+    if (next() % 16 == 0) { /* q 1 everywhere and a plane at or just beyond FLT_MAX */
+        static const double edge[] = {FLT_MAX, FLT_MAX * (1.0 + 0x1p-30), FLT_MAX * (1.0 + 0x1p-23)};
+        const double e = (next() % 2 ? 1.0 : -1.0) * edge[next() % 3];
+        a->Q[0] = a->Q[1] = 0.0;
+        a->rq = 1.0;
+        switch (next() % 3) {
+        case 0: a->S[1] = e; break;
+        case 1: a->T[0] = e; break;
+        default: a->S[0] = a->S[1] = 0.0; a->rs = e; break;
+        }
+    }
+    *b = (struct hgl_ftex_box){x0, y0, w, h, pass, a->rs, a->rt, a->rq, {0, 0, 0}, {a->r[0], a->r[1], a->r[2]}};
+    for (int e = 0; e < 3; e++)
+        b->eb[e] = (urand() * 2 - 1) * 4;
+    const int density = (int)(next() % 4);
+    for (int j = 0; j < HGL_TINY_H; j++) {
+        pass[j] = 0;
+        for (int i = 0; j < h && i < w; i++)
+            if (density == 3 ? next() % 8 != 0 : next() % 8 < (unsigned)(1 + density))
+                pass[j] |= 1u << i;
+    }
+}
+
+/* What ftex_box must write for box b: each pixel textured alone through
+ * the plain C stage (a chunk of one pixel, with its row's values computed
+ * here; a pixel's value does not depend on the chunk it is in), into want
+ * (BW pixels a row); returns how many. */
+static int ftex_box_want(const struct hgl_ftex_args *a, const struct hgl_ftex_box *b, uint8_t *want)
+{
+    int pixels = 0;
+    struct hgl_ftex_args r = *a;
+    for (int j = 0; j < b->h; j++) {
+        const double py = (b->y0 + j) + 0.5;
+        r.rs = a->S[1] * py + b->S2;
+        r.rt = a->T[1] * py + b->T2;
+        r.rq = a->Q[1] * py + b->Q2;
+        for (int e = 0; e < 3; e++)
+            r.r[e] = b->eb[e] * py + b->ec[e];
+        for (int i = 0; i < b->w; i++) {
+            if (!(b->pass[j] >> i & 1u))
+                continue;
+            const uint8_t one = 1;
+            const int x = b->x0 + i;
+            hgl_kernels_c.ftex(&r, x, 1, &one, want + 4 * ((size_t)(b->y0 + j) * BW + (size_t)x));
+            pixels++;
+        }
+    }
+    return pixels;
+}
+
+/* The texture stage over a small triangle's box, in every implementation
+ * including the plain C one, against ftex_box_want: boxes of every size up
+ * to 8 x 8, a third of them across two aligned groups; nothing else of the
+ * buffer written.  Then runs of up to 16 boxes through a queue (held
+ * pixels, hgl_ftex_queue), at overlapping places, each with its own
+ * planes, edges and colors and now and then another sampler or
+ * environment: after ftex_flush, each pixel the last box's value. */
 static void check_ftex_box(const struct hgl_kernels *k)
 {
     static uint8_t texels[128 * 64 * 4];
     for (size_t i = 0; i < sizeof texels; i++)
         texels[i] = (uint8_t)next();
-    enum { BW = 300, BH = 20 };
     static uint8_t want[BW * BH * 4], got[BW * BH * 4];
     int straddled = 0, pixels = 0;
     for (int it = 0; it < 20000; it++) {
         const struct hgl_sampler sm = ftex_sampler(texels);
         struct hgl_ftex_args a;
-        ftex_random_args(&a, &sm);
-        if (it % 16 == 0) { /* q 1 everywhere and a plane at the float range's edge, as in check_ftex */
-            static const double edge[] = {FLT_MAX, FLT_MAX * (1.0 + 0x1p-30), FLT_MAX * (1.0 + 0x1p-23)};
-            const double e = (next() % 2 ? 1.0 : -1.0) * edge[next() % 3];
-            a.Q[0] = a.Q[1] = 0.0;
-            a.rq = 1.0;
-            switch (next() % 3) {
-            case 0: a.S[1] = e; break;
-            case 1: a.T[0] = e; break;
-            default: a.S[0] = a.S[1] = 0.0; a.rs = e; break;
-            }
-        }
-        unsigned pass[HGL_TINY_H] = {0};
-        struct hgl_ftex_box b = {0, (int)(next() % (BH - HGL_TINY_H)), 1 + (int)(next() % HGL_TINY_W),
-                                 1 + (int)(next() % HGL_TINY_H), pass, a.rs, a.rt, a.rq,
-                                 {0, 0, 0}, {a.r[0], a.r[1], a.r[2]}};
-        /* (a third of the boxes across a group's end) */
-        b.x0 = it % 3 == 0 ? 4 * HGL_CHUNK - (int)(next() % (unsigned)b.w) : (int)(next() % (BW - HGL_TINY_W));
+        unsigned pass[HGL_TINY_H];
+        struct hgl_ftex_box b;
+        const int w = 1 + (int)(next() % HGL_TINY_W), h = 1 + (int)(next() % HGL_TINY_H);
+        const int x0 = it % 3 == 0 ? 4 * HGL_CHUNK - (int)(next() % (unsigned)w) : (int)(next() % (BW - HGL_TINY_W));
+        ftex_random_box(&a, &sm, x0, (int)(next() % (BH - HGL_TINY_H)), w, h, pass, &b);
         straddled += b.x0 / HGL_CHUNK != (b.x0 + b.w - 1) / HGL_CHUNK;
-        for (int e = 0; e < 3; e++)
-            b.eb[e] = (urand() * 2 - 1) * 4;
-        const int density = (int)(next() % 4);
-        for (int j = 0; j < b.h; j++)
-            for (int i = 0; i < b.w; i++)
-                if (density == 3 ? next() % 8 != 0 : next() % 8 < (unsigned)(1 + density))
-                    pass[j] |= 1u << i;
         memset(want, 0x5a, sizeof want);
         memset(got, 0x5a, sizeof got);
-        struct hgl_ftex_args r = a;
-        for (int j = 0; j < b.h; j++) {
-            const double py = (b.y0 + j) + 0.5;
-            r.rs = a.S[1] * py + b.S2;
-            r.rt = a.T[1] * py + b.T2;
-            r.rq = a.Q[1] * py + b.Q2;
-            for (int e = 0; e < 3; e++)
-                r.r[e] = b.eb[e] * py + b.ec[e];
-            for (int i = 0; i < b.w; i++) {
-                if (!(pass[j] >> i & 1u))
-                    continue;
-                const uint8_t one = 1;
-                const int x = b.x0 + i;
-                hgl_kernels_c.ftex(&r, x, 1, &one, want + 4 * ((size_t)(b.y0 + j) * BW + (size_t)x));
-                pixels++;
-            }
-        }
+        pixels += ftex_box_want(&a, &b, want);
         struct hgl_ftex_args f = a;
-        k->ftex_box(&f, &b, got, BW);
+        k->ftex_box(&f, &b, got, BW, NULL);
         assert_memory_equal(want, got, sizeof want);
     }
     print_message("simd %s: ftex boxes: %d pixels, %d boxes across two groups\n", k->name, pixels,
                   straddled);
     assert_true(straddled > 3000 && pixels > 100000);
+    int held = 0, runs = 0;
+    for (int it = 0; it < 3000; it++) {
+        struct hgl_sampler sm[2] = {ftex_sampler(texels), ftex_sampler(texels)};
+        const bool replace = next() % 4 == 0;
+        struct hgl_ftex_queue q;
+        memset(&q, 0, sizeof q);
+        memset(want, 0x5a, sizeof want);
+        memset(got, 0x5a, sizeof got);
+        const int nb = 1 + (int)(next() % 16), px = (int)(next() % (BW - 24)), py = (int)(next() % (BH - 12));
+        for (int n = 0; n < nb; n++) {
+            struct hgl_ftex_args a;
+            unsigned pass[HGL_TINY_H];
+            struct hgl_ftex_box b;
+            const int w = 1 + (int)(next() % HGL_TINY_W), h = 1 + (int)(next() % HGL_TINY_H);
+            ftex_random_box(&a, &sm[next() % 5 == 0], px + (int)(next() % 16), py + (int)(next() % 4), w, h,
+                            pass, &b);
+            a.replace = next() % 6 == 0 ? !replace : replace;
+            held += ftex_box_want(&a, &b, want);
+            struct hgl_ftex_args f = a;
+            k->ftex_box(&f, &b, got, BW, &q);
+        }
+        k->ftex_flush(&q);
+        assert_int_equal(q.n, 0);
+        assert_memory_equal(want, got, sizeof want);
+        runs++;
+    }
+    print_message("simd %s: ftex boxes held: %d runs, %d pixels\n", k->name, runs, held);
+    assert_true(held > 50000);
 }
 
 /* The plain C single-precision texture stage against the exact formulas
@@ -689,6 +738,34 @@ static void random_tris(unsigned seed, int n, float size, bool wild)
     glEnd();
 }
 
+/* n triangles of about px pixels across, every big_every-th one of 60 (in
+ * one glBegin: parts drawn at once between the small ones), with texture
+ * coordinates of varying spread (so that the levels of detail of
+ * neighbours differ) and, with vary_w, a w of its own at each vertex. */
+static void mixed_tris(unsigned seed, int n, float px, int big_every, bool vary_w)
+{
+    unsigned s = seed;
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < n; i++) {
+        const float cx = lcg(&s) * 2.0f - 1.0f, cy = lcg(&s) * 2.0f - 1.0f, cz = lcg(&s) * 1.6f - 0.8f;
+        const float size = i % big_every == 0 ? 60.0f : px;
+        const float u0 = lcg(&s) * 3.0f - 1.0f, v0 = lcg(&s) * 3.0f - 1.0f, sp = lcg(&s);
+        const float ts = 0.005f + 0.3f * sp * sp;
+        for (int k = 0; k < 3; k++) {
+            float c[4];
+            for (int j = 0; j < 4; j++)
+                c[j] = lcg(&s);
+            glColor4fv(c);
+            glTexCoord2f(u0 + (lcg(&s) - 0.5f) * ts, v0 + (lcg(&s) - 0.5f) * ts);
+            const float x = cx + (lcg(&s) - 0.5f) * size * 2.0f / W;
+            const float y = cy + (lcg(&s) - 0.5f) * size * 2.0f / H;
+            const float z = cz + (lcg(&s) - 0.5f) * 0.1f, w = vary_w ? 1.0f + lcg(&s) : 1.0f;
+            glVertex4f(x * w, y * w, z * w, w);
+        }
+    }
+    glEnd();
+}
+
 /* n triangles each parallel to the image plane (one z for its vertices). */
 static void facing_tris(unsigned seed, int n)
 {
@@ -835,6 +912,23 @@ static void scene(int k)
         facing_tris(48, 150);
         break;
     }
+    case 9: /* small textured triangles (the tiny stage, then the texture
+             * stage, which holds their pixels back) among big ones, GL_FASTEST */
+        glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+        glEnable(GL_TEXTURE_2D);
+        mixed_tris(60, 2000, 7.0f, 40, false);
+        glDepthFunc(GL_ALWAYS); /* (the order of overlapping ones shows) */
+        mixed_tris(61, 1500, 6.0f, 25, true);
+        glDepthFunc(GL_LEQUAL);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glShadeModel(GL_FLAT);
+        mixed_tris(62, 1000, 5.0f, 30, false);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        break;
     default: /* stacked textured quads: whole chunks hidden */
         glEnable(GL_TEXTURE_2D);
         glDepthFunc(GL_LEQUAL);
@@ -844,7 +938,7 @@ static void scene(int k)
         break;
     }
 }
-#define NSCENES 9
+#define NSCENES 10
 
 static void reset(void)
 {
