@@ -1261,17 +1261,20 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
     /* the coverage of every row first (each row's values at x = 0 kept:
      * its color's edge values are these again) */
     const unsigned cols = (1u << b->w) - 1u;
-    double r[HGL_TINY_H][3];
+    double r[3][HGL_TINY_H]; /* (edge k's at row j, four rows at a time) */
+    for (int j0 = 0; j0 < b->h; j0 += 4) {
+        const __m256d py = _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + j0)), step);
+        for (int k = 0; k < 3; k++)
+            _mm256_storeu_pd(r[k] + j0, _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->e[k][1]), py),
+                                                      _mm256_set1_pd(b->e[k][2])));
+    }
     unsigned rows[HGL_TINY_H], any = 0;
     for (int j = 0; j < b->h; j++) {
-        const double py = (b->y0 + j) + 0.5;
-        for (int k = 0; k < 3; k++)
-            r[j][k] = b->e[k][1] * py + b->e[k][2];
         unsigned mi = 0, mo = 0;
         for (int h = 0; h < halves; h++) {
             __m256d in = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), out = _mm256_setzero_pd();
             for (int k = 0; k < 3; k++) {
-                const __m256d E = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[j][k]));
+                const __m256d E = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[k][j]));
                 in = _mm256_and_pd(in, _mm256_cmp_pd(E, _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
                 out = _mm256_or_pd(out, _mm256_cmp_pd(E, _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
             }
@@ -1322,7 +1325,7 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         for (int h = 0; h < halves; h++) {
             __m256d E[3];
             for (int k = 0; k < 3; k++)
-                E[k] = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[j][k]));
+                E[k] = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[k][j]));
             const __m256d inv =
                 c->inv != 0.0
                     ? _mm256_set1_pd(c->inv)
