@@ -1072,8 +1072,6 @@ AVX2 static void ftex_queue_for(struct hgl_ftex_queue *q, const struct hgl_ftex_
     q->nlev = sm->max_level - b + 1 < 8 ? sm->max_level - b + 1 : 8;
     for (int i = 0; i < 8; i++) {
         const struct hgl_teximage *im = &sm->level[b + (i < q->nlev ? i : 0)];
-        q->lw[i] = im->width;
-        q->lh[i] = im->height;
         q->lmw[i] = im->width - 1;
         q->lmh[i] = im->height - 1;
         q->lsh[i] = __builtin_ctz((unsigned)im->width);

@@ -107,13 +107,13 @@ struct hgl_ftex_box {
 
 /* Pixels of boxes (ftex_box) whose texturing an implementation holds back,
  * to texture them eight at a time across boxes (a small triangle's box
- * mostly has two or three that pass): those of one thread, whose
- * color-buffer pixels no other thread writes until ftex_flush.  Each
- * pixel's value is the one ftex_box would write at once; they are written
- * in the order they came, so where boxes overlap the last one's stays.
+ * mostly has two or three that pass): one thread's, in pixels of the
+ * color buffer that no other thread writes until ftex_flush.  Each pixel
+ * gets the value ftex_box would write at once, and they are written in the
+ * order they came, so that where boxes overlap the last one's stays.
  * Zeroed before the first use; an implementation keeps what it needs in
- * it.  The values as they are after the coordinates, the level of detail
- * and the fragment's color (kern_ftex.h) are computed. */
+ * it: here each pixel as it is once its coordinates, level of detail and
+ * fragment color (kern_ftex.h) are known. */
 #define HGL_FTEX_HELD 24
 struct hgl_ftex_queue {
     int n;                              /* pixels held */
@@ -122,8 +122,9 @@ struct hgl_ftex_queue {
     uint8_t *color;                     /* their buffer, stride pixels a row */
     size_t stride;
     float cmag;
-    /* the levels from the base level on, eight of them (kern_avx2.c) */
-    int32_t lw[8], lh[8], lmw[8], lmh[8], lsh[8];
+    /* the levels from the base level on, eight of them (kern_avx2.c):
+     * sides less one, log2 of the width, sides as floats */
+    int32_t lmw[8], lmh[8], lsh[8];
     float lfw[8], lfh[8];
     int64_t lrel[8];                    /* byte offsets from the base level's texels */
     int nlev;

@@ -885,7 +885,6 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                                      st->depth_write};
 }
 
-
 /* hgl_raster_planned's part r (not empty) of a small triangle through the
  * tiny stage (and the texture stage after it): false, nothing drawn, when
  * a pixel's coverage is in doubt. */
