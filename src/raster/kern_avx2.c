@@ -337,17 +337,18 @@ struct ftex_lattice {
     __m256 w[4];
 };
 
+/* The lattice in levels of sizes W x H (heights less one mh), lane by lane. */
 AVX2 __attribute__((always_inline)) static inline void
-ftex_lattice(const struct hgl_teximage *im, __m256 s, __m256 t, struct ftex_lattice *L)
+ftex_lattice_v(__m256 W, __m256 H, __m256i mh, __m256 s, __m256 t, struct ftex_lattice *L)
 {
-    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
-    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
     const __m256 half = _mm256_set1_ps(0.5f);
     const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
     const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
     L->i0 = _mm256_cvttps_epi32(fa);
     L->j0 = _mm256_cvttps_epi32(fb);
-    L->jm = _mm256_and_si256(L->j0, _mm256_set1_epi32(im->height - 1));
+    L->jm = _mm256_and_si256(L->j0, mh);
     const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
     const __m256 one = _mm256_set1_ps(1.0f);
     const __m256 nal = _mm256_sub_ps(one, al), nbe = _mm256_sub_ps(one, be);
@@ -357,21 +358,52 @@ ftex_lattice(const struct hgl_teximage *im, __m256 s, __m256 t, struct ftex_latt
     L->w[3] = _mm256_mul_ps(al, be);
 }
 
-/* The offsets in the level of the lattice's four texels: columns i0 and
- * i0 + 1 of rows j0 and j0 + 1, wrapped (at[0] .. at[3]: 00, 10, 01, 11). */
 AVX2 __attribute__((always_inline)) static inline void
-ftex_lattice_at(const struct hgl_teximage *im, const struct ftex_lattice *L, __m256i at[4])
+ftex_lattice(const struct hgl_teximage *im, __m256 s, __m256 t, struct ftex_lattice *L)
 {
-    const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
-    const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
+    ftex_lattice_v(_mm256_set1_ps((float)im->width), _mm256_set1_ps((float)im->height),
+                   _mm256_set1_epi32(im->height - 1), s, t, L);
+}
+
+/* The offsets in the level of the lattice's four texels: columns i0 and
+ * i0 + 1 of rows j0 and j0 + 1, wrapped (at[0] .. at[3]: 00, 10, 01, 11),
+ * in levels whose sides less one are mw and mh and whose width is 1 << sh,
+ * lane by lane. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_lattice_at_v(const struct ftex_lattice *L, __m256i mw, __m256i mh, __m256i sh, __m256i at[4])
+{
     const __m256i one = _mm256_set1_epi32(1);
     const __m256i x0 = _mm256_and_si256(L->i0, mw), x1 = _mm256_and_si256(_mm256_add_epi32(L->i0, one), mw);
-    const __m256i y0 = _mm256_sll_epi32(L->jm, shift);
-    const __m256i y1 = _mm256_sll_epi32(_mm256_and_si256(_mm256_add_epi32(L->j0, one), mh), shift);
+    const __m256i y0 = _mm256_sllv_epi32(L->jm, sh);
+    const __m256i y1 = _mm256_sllv_epi32(_mm256_and_si256(_mm256_add_epi32(L->j0, one), mh), sh);
     at[0] = _mm256_add_epi32(y0, x0);
     at[1] = _mm256_add_epi32(y0, x1);
     at[2] = _mm256_add_epi32(y1, x0);
     at[3] = _mm256_add_epi32(y1, x1);
+}
+
+AVX2 __attribute__((always_inline)) static inline void
+ftex_lattice_at(const struct hgl_teximage *im, const struct ftex_lattice *L, __m256i at[4])
+{
+    ftex_lattice_at_v(L, _mm256_set1_epi32(im->width - 1), _mm256_set1_epi32(im->height - 1),
+                      _mm256_set1_epi32(__builtin_ctz((unsigned)im->width)), at);
+}
+
+/* ((w00 t00 + w10 t10) + w01 t01) + w11 t11 channel by channel, from the
+ * four texels g (0..255 per channel, a byte each) with weights w. */
+AVX2 __attribute__((always_inline)) static inline void ftex_weigh(const __m256i g[4], const __m256 w[4],
+                                                                 __m256 out[4])
+{
+    const __m256i m8 = _mm256_set1_epi32(0xff);
+    for (int k = 0; k < 4; k++) {
+        __m256 sum = _mm256_setzero_ps();
+        for (int n = 0; n < 4; n++) {
+            const __m256 t = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g[n], 8 * k), m8));
+            const __m256 wt = _mm256_mul_ps(w[n], t);
+            sum = n ? _mm256_add_ps(sum, wt) : wt;
+        }
+        out[k] = sum;
+    }
 }
 
 /* The four texels of GL_LINEAR for eight pixels at the lattice L.
@@ -447,17 +479,7 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
     ftex_lattice(im, s, t, &L);
     __m256i g[4];
     ftex_texels4(im, full, &L, g);
-    const __m256i g00 = g[0], g10 = g[1], g01 = g[2], g11 = g[3];
-    const __m256 w00 = L.w[0], w10 = L.w[1], w01 = L.w[2], w11 = L.w[3];
-    for (int k = 0; k < 4; k++) {
-        const __m256 t00 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g00, 8 * k), m8));
-        const __m256 t10 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g10, 8 * k), m8));
-        const __m256 t01 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g01, 8 * k), m8));
-        const __m256 t11 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g11, 8 * k), m8));
-        out[k] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w00, t00), _mm256_mul_ps(w10, t10)),
-                                             _mm256_mul_ps(w01, t01)),
-                               _mm256_mul_ps(w11, t11));
-    }
+    ftex_weigh(g, L.w, out);
 }
 
 /* GL_LINEAR in one level for the lanes of mask few: lane j's filtered
@@ -863,7 +885,6 @@ AVX2 __attribute__((always_inline)) static inline void
 ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s, __m256 t,
                   __m256 out[4])
 {
-    const __m256i m8 = _mm256_set1_epi32(0xff), one = _mm256_set1_epi32(1);
     const __m256 W = _mm256_permutevar8x32_ps(_mm256_loadu_ps(q->lfw), li);
     const __m256 H = _mm256_permutevar8x32_ps(_mm256_loadu_ps(q->lfh), li);
     const __m256i mw = _mm256_permutevar8x32_epi32(_mm256_loadu_si256((const __m256i *)(const void *)q->lmw), li);
@@ -874,9 +895,10 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
     const __m256i rel[2] = {ftex_pick64(P0, P1, _mm256_cvtepi32_epi64(_mm256_castsi256_si128(li))),
                             ftex_pick64(P0, P1, _mm256_cvtepi32_epi64(_mm256_extracti128_si256(li, 1)))};
     const int *base = (const int *)(const void *)q->sm->level[q->sm->base_level].texels;
-    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
-    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
     if (!lin) {
+        const __m256i m8 = _mm256_set1_epi32(0xff);
+        const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
+        const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
         const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
         const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
         const __m256i g = ftex_gather_lanes(base, rel, _mm256_add_epi32(_mm256_sllv_epi32(y, sh), x));
@@ -884,31 +906,13 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
             out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
         return;
     }
-    /* ftex_lattice and ftex_lattice_at */
-    const __m256 half = _mm256_set1_ps(0.5f), fone = _mm256_set1_ps(1.0f);
-    const __m256 a = _mm256_sub_ps(u, half), b = _mm256_sub_ps(v, half);
-    const __m256 fa = _mm256_floor_ps(a), fb = _mm256_floor_ps(b);
-    const __m256i i0 = _mm256_cvttps_epi32(fa), j0 = _mm256_cvttps_epi32(fb);
-    const __m256 al = _mm256_sub_ps(a, fa), be = _mm256_sub_ps(b, fb);
-    const __m256 nal = _mm256_sub_ps(fone, al), nbe = _mm256_sub_ps(fone, be);
-    const __m256 w00 = _mm256_mul_ps(nal, nbe), w10 = _mm256_mul_ps(al, nbe);
-    const __m256 w01 = _mm256_mul_ps(nal, be), w11 = _mm256_mul_ps(al, be);
-    const __m256i x0 = _mm256_and_si256(i0, mw), x1 = _mm256_and_si256(_mm256_add_epi32(i0, one), mw);
-    const __m256i y0 = _mm256_sllv_epi32(_mm256_and_si256(j0, mh), sh);
-    const __m256i y1 = _mm256_sllv_epi32(_mm256_and_si256(_mm256_add_epi32(j0, one), mh), sh);
-    const __m256i g00 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y0, x0));
-    const __m256i g10 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y0, x1));
-    const __m256i g01 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y1, x0));
-    const __m256i g11 = ftex_gather_lanes(base, rel, _mm256_add_epi32(y1, x1));
-    for (int k = 0; k < 4; k++) {
-        const __m256 t00 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g00, 8 * k), m8));
-        const __m256 t10 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g10, 8 * k), m8));
-        const __m256 t01 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g01, 8 * k), m8));
-        const __m256 t11 = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g11, 8 * k), m8));
-        out[k] = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(w00, t00), _mm256_mul_ps(w10, t10)),
-                                             _mm256_mul_ps(w01, t01)),
-                               _mm256_mul_ps(w11, t11));
-    }
+    struct ftex_lattice L;
+    ftex_lattice_v(W, H, mh, s, t, &L);
+    __m256i at[4], g[4];
+    ftex_lattice_at_v(&L, mw, mh, sh, at);
+    for (int k = 0; k < 4; k++)
+        g[k] = ftex_gather_lanes(base, rel, at[k]);
+    ftex_weigh(g, L.w, out);
 }
 
 /* hgl_ftex_finish's environment and rounding of the filtered texel T
