@@ -1113,7 +1113,10 @@ AVX2 static inline void ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, _
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
  * lane its row's values (no row's vector left mostly empty, as rows of a
- * few pixels would leave it).  A box across two groups goes row by row. */
+ * few pixels would leave it); with a queue, each vector's coordinates,
+ * level of detail and color held there (ftex_hold) to be textured with
+ * other boxes' pixels.  A box across two groups goes row by row, after the
+ * queue's pixels. */
 AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
                                size_t stride, struct hgl_ftex_queue *q)
 {
