@@ -389,6 +389,25 @@ ftex_lattice_at(const struct hgl_teximage *im, const struct ftex_lattice *L, __m
                       _mm256_set1_epi32(__builtin_ctz((unsigned)im->width)), at);
 }
 
+/* GL_NEAREST's texel offset in levels of sizes W x H (sides less one mw,
+ * mh; width 1 << sh) at (s, t), lane by lane, as hgl_ftex_sample has it. */
+AVX2 __attribute__((always_inline)) static inline __m256i
+ftex_nearest_at_v(__m256 W, __m256 H, __m256i mw, __m256i mh, __m256i sh, __m256 s, __m256 t)
+{
+    const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
+    const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
+    const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
+    const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
+    return _mm256_add_epi32(_mm256_sllv_epi32(y, sh), x);
+}
+
+/* The four channels (0..255) of eight texels g, a vector each. */
+AVX2 __attribute__((always_inline)) static inline void ftex_channels(__m256i g, __m256 out[4])
+{
+    for (int k = 0; k < 4; k++)
+        out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), _mm256_set1_epi32(0xff)));
+}
+
 /* ((w00 t00 + w10 t10) + w01 t01) + w11 t11 channel by channel, from the
  * four texels g (0..255 per channel, a byte each) with weights w. */
 AVX2 __attribute__((always_inline)) static inline void ftex_weigh(const __m256i g[4], const __m256 w[4],
@@ -447,16 +466,11 @@ AVX2 __attribute__((always_inline)) static inline void
 ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bool full,
                  unsigned few, __m256 out[4])
 {
-    const __m256i m8 = _mm256_set1_epi32(0xff);
     if (!lin) {
-        const __m256i mw = _mm256_set1_epi32(im->width - 1), mh = _mm256_set1_epi32(im->height - 1);
-        const __m128i shift = _mm_cvtsi32_si128(__builtin_ctz((unsigned)im->width));
-        const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), _mm256_set1_ps((float)im->width));
-        const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), _mm256_set1_ps((float)im->height));
         const int *tx = (const int *)(const void *)im->texels;
-        const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
-        const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
-        const __m256i at = _mm256_add_epi32(_mm256_sll_epi32(y, shift), x);
+        const __m256i at = ftex_nearest_at_v(
+            _mm256_set1_ps((float)im->width), _mm256_set1_ps((float)im->height), _mm256_set1_epi32(im->width - 1),
+            _mm256_set1_epi32(im->height - 1), _mm256_set1_epi32(__builtin_ctz((unsigned)im->width)), s, t);
         __m256i g;
         if (few) { /* (a few lanes: one by one, as a gather costs as much for a
                     * lane as for eight on some CPUs, and takes longer) */
@@ -471,8 +485,7 @@ ftex_sample_avx2(const struct hgl_teximage *im, bool lin, __m256 s, __m256 t, bo
         } else {
             g = _mm256_i32gather_epi32(tx, at, 4);
         }
-        for (int k = 0; k < 4; k++)
-            out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
+        ftex_channels(g, out);
         return;
     }
     struct ftex_lattice L;
@@ -535,6 +548,45 @@ ftex_bary_avx2(const struct ftex_lanes *v, bool affine, __m256 fi, __m256 *l1, _
         *l1 = _mm256_mul_ps(E1, inv);
         *l2 = _mm256_mul_ps(E2, inv);
     }
+}
+
+/* hgl_ftex_finish's fragment color, channel by channel: c0, or (smooth)
+ * c0 + l1 d1 + l2 d2. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_color_avx2(const struct hgl_ftex_args *f, __m256 l1, __m256 l2, __m256 cf[4])
+{
+    for (int k = 0; k < 4; k++) {
+        cf[k] = _mm256_set1_ps(f->c0[k]);
+        if (f->smooth)
+            cf[k] = _mm256_add_ps(_mm256_add_ps(cf[k], _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
+                                  _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
+    }
+}
+
+/* hgl_ftex_env for eight pixels: the filtered texels T and fragment colors
+ * cf (not read with replace) as eight RGBA8 pixels. */
+AVX2 __attribute__((always_inline)) static inline __m256i ftex_env_avx2(bool replace, const __m256 T[4],
+                                                                       const __m256 cf[4])
+{
+    __m256i ch[4];
+    for (int k = 0; k < 4; k++) {
+        __m256 y = replace ? T[k] : _mm256_mul_ps(cf[k], T[k]);
+        y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
+        y = _mm256_max_ps(y, _mm256_setzero_ps());
+        y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
+        ch[k] = _mm256_cvttps_epi32(y);
+    }
+    return _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
+                           _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+}
+
+/* T = (1 - fr) T + fr U channel by channel: between two levels. */
+AVX2 __attribute__((always_inline)) static inline void ftex_mix_avx2(__m256 T[4], const __m256 U[4],
+                                                                    __m256 fr)
+{
+    const __m256 nf = _mm256_sub_ps(_mm256_set1_ps(1.0f), fr);
+    for (int k = 0; k < 4; k++)
+        T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fr, U[k]));
 }
 
 /* The rest of a vector for the lanes of mask few (at most two) under
@@ -640,10 +692,6 @@ enum ftex_done {
                 * hgl_ftex_agree), and are to be done pixel by pixel */
 };
 
-/* The stage for the active lanes am (coverage bytes cv) of a vector of
- * steps fi whose chunk values are v, lane by lane; c has the sampler's
- * values and affine (the same in every lane).  full: all eight lanes are
- * active and v the same in each (ftex_texels4). */
 /* hgl_ftex_coords at steps fi: s/q, t/q and the clamped level of detail. */
 AVX2 __attribute__((always_inline)) static inline void
 ftex_coords_avx2(const struct hgl_ftex_chunk *c, const struct ftex_lanes *v, __m256 fi, __m256 *s,
@@ -674,12 +722,15 @@ ftex_coords_avx2(const struct hgl_ftex_chunk *c, const struct ftex_lanes *v, __m
     *lam = l;
 }
 
+/* The stage for the active lanes am (coverage bytes cv) of a vector of
+ * steps fi whose chunk values are v, lane by lane; c has the sampler's
+ * values and affine (the same in every lane).  full: all eight lanes are
+ * active and v the same in each (ftex_texels4). */
 AVX2 __attribute__((always_inline)) static inline enum ftex_done
 ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const struct ftex_lanes *v,
             __m256 fi, int am, const uint8_t *cv, bool full, uint8_t *out, __m256i *px)
 {
     const struct hgl_sampler *sm = f->sm;
-    const __m256 one = _mm256_set1_ps(1.0f);
     __m256 ss, tt, l;
     ftex_coords_avx2(c, v, fi, &ss, &tt, &l);
     /* The levels: hgl_ftex_choose's answer for the whole vector when every
@@ -726,30 +777,15 @@ ftex_vector(const struct hgl_ftex_args *f, const struct hgl_ftex_chunk *c, const
     __m256 T[4];
     ftex_sample_avx2(&sm->level[L.la], L.lin, ss, tt, full, few, T);
     if (L.la != L.lb) {
-        const __m256 nf = _mm256_sub_ps(one, fv);
         __m256 U[4];
         ftex_sample_avx2(&sm->level[L.lb], L.lin, ss, tt, full, few, U);
-        for (int k = 0; k < 4; k++)
-            T[k] = _mm256_add_ps(_mm256_mul_ps(nf, T[k]), _mm256_mul_ps(fv, U[k]));
+        ftex_mix_avx2(T, U, fv);
     }
     /* hgl_ftex_finish */
-    __m256i ch[4];
-    for (int k = 0; k < 4; k++) {
-        __m256 y = T[k];
-        if (!f->replace) {
-            __m256 cf = _mm256_set1_ps(f->c0[k]);
-            if (f->smooth)
-                cf = _mm256_add_ps(_mm256_add_ps(cf, _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
-                                   _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
-            y = _mm256_mul_ps(cf, y);
-        }
-        y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
-        y = _mm256_max_ps(y, _mm256_setzero_ps());
-        y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
-        ch[k] = _mm256_cvttps_epi32(y);
-    }
-    *px = _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
-                          _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+    __m256 cf[4]; /* (not read with replace) */
+    if (!f->replace)
+        ftex_color_avx2(f, l1, l2, cf);
+    *px = ftex_env_avx2(f->replace, T, cf);
     return FTEX_PX;
 }
 
@@ -896,14 +932,7 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
                             ftex_pick64(P0, P1, _mm256_cvtepi32_epi64(_mm256_extracti128_si256(li, 1)))};
     const int *base = (const int *)(const void *)q->sm->level[q->sm->base_level].texels;
     if (!lin) {
-        const __m256i m8 = _mm256_set1_epi32(0xff);
-        const __m256 u = _mm256_mul_ps(_mm256_sub_ps(s, _mm256_floor_ps(s)), W);
-        const __m256 v = _mm256_mul_ps(_mm256_sub_ps(t, _mm256_floor_ps(t)), H);
-        const __m256i x = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(u)), mw);
-        const __m256i y = _mm256_and_si256(_mm256_cvttps_epi32(_mm256_floor_ps(v)), mh);
-        const __m256i g = ftex_gather_lanes(base, rel, _mm256_add_epi32(_mm256_sllv_epi32(y, sh), x));
-        for (int k = 0; k < 4; k++)
-            out[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(g, 8 * k), m8));
+        ftex_channels(ftex_gather_lanes(base, rel, ftex_nearest_at_v(W, H, mw, mh, sh, s, t)), out);
         return;
     }
     struct ftex_lattice L;
@@ -915,25 +944,13 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
     ftex_weigh(g, L.w, out);
 }
 
-/* hgl_ftex_finish's environment and rounding of the filtered texel T
- * with the fragment color cf, one pixel. */
-static inline void ftex_env1(bool replace, const float T[4], const float cf[4], uint8_t *out)
-{
-    for (int k = 0; k < 4; k++) {
-        float y = (replace ? T[k] : cf[k] * T[k]) + 0.5f;
-        y = y > 0.0f ? y : 0.0f;
-        y = y < 255.0f ? y : 255.0f;
-        out[k] = (uint8_t)(int)y;
-    }
-}
-
 /* The held pixels 0 .. 7 of q whose lanes are set in am: the rest of
  * hgl_ftex_pixel from their coordinates, levels of detail and colors. */
 AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
 {
     const struct hgl_sampler *sm = q->sm;
     const __m256 s = _mm256_loadu_ps(q->s), t = _mm256_loadu_ps(q->t), l = _mm256_loadu_ps(q->lam);
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256 zero = _mm256_setzero_ps();
     /* hgl_ftex_choose lane by lane */
     const int b = sm->base_level, qd = sm->max_level;
     const __m256 minify = _mm256_cmp_ps(l, _mm256_set1_ps(q->cmag), _CMP_GT_OQ);
@@ -978,26 +995,16 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
     const __m256i top = _mm256_set1_epi32(q->nlev - 1);
     const int far = _mm256_movemask_ps(_mm256_castsi256_ps(
                         _mm256_or_si256(_mm256_cmpgt_epi32(ia, top), _mm256_cmpgt_epi32(ib, top)))) & am;
-    float cf[4][8];
-    for (int k = 0; k < 4; k++)
-        memcpy(cf[k], q->cf[k], sizeof cf[k]);
     if (far || (mn && mn != am && linmag != linmin)) {
         /* (levels past the table's eight, or lanes filtered both ways: one
          * by one, as hgl_ftex_pixel) */
         const struct hgl_ftex_chunk c = {.cmag = q->cmag};
         for (unsigned m = (unsigned)am; m; m &= m - 1) {
             const int j = __builtin_ctz(m);
-            const struct hgl_ftex_levels lv = hgl_ftex_choose(sm, &c, q->lam[j]);
-            float A[4], B[4], col[4];
-            hgl_ftex_sample(&sm->level[lv.la], lv.lin, q->s[j], q->t[j], A);
-            if (lv.la != lv.lb) {
-                hgl_ftex_sample(&sm->level[lv.lb], lv.lin, q->s[j], q->t[j], B);
-                for (int k = 0; k < 4; k++)
-                    A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
-            }
-            for (int k = 0; k < 4; k++)
-                col[k] = cf[k][j];
-            ftex_env1(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
+            float A[4];
+            const float col[4] = {q->cf[0][j], q->cf[1][j], q->cf[2][j], q->cf[3][j]};
+            hgl_ftex_texel(sm, &c, q->lam[j], q->s[j], q->t[j], A);
+            hgl_ftex_env(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
         }
         return;
     }
@@ -1017,31 +1024,21 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
         if (la0[first] != lb0[first]) {
             __m256 U[4];
             ftex_sample_avx2(&sm->level[lb0[first]], lin, s, t, false, 0u, U);
-            for (int k = 0; k < 4; k++)
-                T[k] = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, fr), T[k]), _mm256_mul_ps(fr, U[k]));
+            ftex_mix_avx2(T, U, fr);
         }
     } else {
         ftex_sample_lanes(q, lin, ia, s, t, T);
         if (two != am) { /* (where a lane has one level, its fraction is 0: A again) */
             __m256 U[4];
             ftex_sample_lanes(q, lin, ib, s, t, U);
-            for (int k = 0; k < 4; k++)
-                T[k] = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, fr), T[k]), _mm256_mul_ps(fr, U[k]));
+            ftex_mix_avx2(T, U, fr);
         }
     }
     /* hgl_ftex_finish's environment */
-    __m256i ch[4];
-    for (int k = 0; k < 4; k++) {
-        __m256 y = T[k];
-        if (!q->replace)
-            y = _mm256_mul_ps(_mm256_loadu_ps(cf[k]), y);
-        y = _mm256_add_ps(y, _mm256_set1_ps(0.5f));
-        y = _mm256_max_ps(y, zero);
-        y = _mm256_min_ps(y, _mm256_set1_ps(255.0f));
-        ch[k] = _mm256_cvttps_epi32(y);
-    }
-    const __m256i px = _mm256_or_si256(_mm256_or_si256(ch[0], _mm256_slli_epi32(ch[1], 8)),
-                                       _mm256_or_si256(_mm256_slli_epi32(ch[2], 16), _mm256_slli_epi32(ch[3], 24)));
+    __m256 cf[4];
+    for (int k = 0; k < 4; k++)
+        cf[k] = _mm256_loadu_ps(q->cf[k]);
+    const __m256i px = ftex_env_avx2(q->replace, T, cf);
     uint32_t w[8];
     _mm256_storeu_si256((__m256i *)(void *)w, px);
     for (unsigned m = (unsigned)am; m; m &= m - 1) {
@@ -1190,13 +1187,11 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
             __m256 ss, tt, l, cf[4];
             ftex_coords_avx2(&c, &v, fi, &ss, &tt, &l);
             __m256 l1 = _mm256_setzero_ps(), l2 = l1;
-            if (f->smooth && !f->replace)
-                ftex_bary_avx2(&v, c.affine, fi, &l1, &l2);
-            for (int k = 0; k < 4; k++) {
-                cf[k] = _mm256_set1_ps(f->c0[k]);
-                if (f->smooth && !f->replace)
-                    cf[k] = _mm256_add_ps(_mm256_add_ps(cf[k], _mm256_mul_ps(l1, _mm256_set1_ps(f->d1[k]))),
-                                          _mm256_mul_ps(l2, _mm256_set1_ps(f->d2[k])));
+            cf[0] = cf[1] = cf[2] = cf[3] = l1; /* (not read with replace) */
+            if (!f->replace) {
+                if (f->smooth)
+                    ftex_bary_avx2(&v, c.affine, fi, &l1, &l2);
+                ftex_color_avx2(f, l1, l2, cf);
             }
             const __m256i at = _mm256_add_epi32(
                 _mm256_mullo_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(b->y0)), _mm256_set1_epi32((int)stride)),

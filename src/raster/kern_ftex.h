@@ -298,6 +298,18 @@ static inline void hgl_ftex_sample(const struct hgl_teximage *im, bool lin, floa
                  w11 * (float)p11[k];
 }
 
+/* The environment and the 8-bit result, from the filtered texel T
+ * (0..255) and the fragment color cf: REPLACE (replace) or MODULATE. */
+static inline void hgl_ftex_env(bool replace, const float T[4], const float cf[4], uint8_t *out)
+{
+    for (int k = 0; k < 4; k++) {
+        float y = (replace ? T[k] : cf[k] * T[k]) + 0.5f;
+        y = y > 0.0f ? y : 0.0f;
+        y = y < 255.0f ? y : 255.0f;
+        out[k] = (uint8_t)(int)y;
+    }
+}
+
 /* The fragment color at step i (smooth: perspective-correct, as the exact
  * path's l1 and l2), then the environment and the 8-bit result, from the
  * filtered texel T (0..255). */
@@ -317,12 +329,24 @@ static inline void hgl_ftex_finish(const struct hgl_ftex_args *f, const struct h
             l2 = E2 * inv;
         }
     }
-    for (int k = 0; k < 4; k++) {
-        const float cf = f->smooth ? f->c0[k] + l1 * f->d1[k] + l2 * f->d2[k] : f->c0[k];
-        float y = (f->replace ? T[k] : cf * T[k]) + 0.5f;
-        y = y > 0.0f ? y : 0.0f;
-        y = y < 255.0f ? y : 255.0f;
-        out[k] = (uint8_t)(int)y;
+    float cf[4];
+    for (int k = 0; k < 4; k++)
+        cf[k] = f->smooth ? f->c0[k] + l1 * f->d1[k] + l2 * f->d2[k] : f->c0[k];
+    hgl_ftex_env(f->replace, T, cf, out);
+}
+
+/* The filtered texel (0..255) at (s, t) with clamped level of detail
+ * lambda: in the levels hgl_ftex_choose picks, and between them. */
+static inline void hgl_ftex_texel(const struct hgl_sampler *sm, const struct hgl_ftex_chunk *c,
+                                  float lambda, float s, float t, float A[4])
+{
+    const struct hgl_ftex_levels lv = hgl_ftex_choose(sm, c, lambda);
+    hgl_ftex_sample(&sm->level[lv.la], lv.lin, s, t, A);
+    if (lv.la != lv.lb) {
+        float B[4];
+        hgl_ftex_sample(&sm->level[lv.lb], lv.lin, s, t, B);
+        for (int k = 0; k < 4; k++)
+            A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
     }
 }
 
@@ -331,17 +355,9 @@ static inline void hgl_ftex_pixel(const struct hgl_ftex_args *f, const struct hg
                                   int i, uint8_t *out)
 {
     const float fi = (float)(c->off + i);
-    float s, t, lambda;
+    float s, t, lambda, A[4];
     hgl_ftex_coords(c, fi, &s, &t, &lambda);
-    const struct hgl_ftex_levels lv = hgl_ftex_choose(f->sm, c, lambda);
-    float A[4];
-    hgl_ftex_sample(&f->sm->level[lv.la], lv.lin, s, t, A);
-    if (lv.la != lv.lb) {
-        float B[4];
-        hgl_ftex_sample(&f->sm->level[lv.lb], lv.lin, s, t, B);
-        for (int k = 0; k < 4; k++)
-            A[k] = (1.0f - lv.f) * A[k] + lv.f * B[k];
-    }
+    hgl_ftex_texel(f->sm, c, lambda, s, t, A);
     hgl_ftex_finish(f, c, fi, A, out);
 }
 

@@ -925,8 +925,8 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     struct hgl_ftex_args fa;
     ftex_args(pl->st, p, p->smooth, &fa);
     const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, p->S[2], p->T[2], p->Q[2],
-                                        {tri->e[0][1], tri->e[1][1], tri->e[2][1]},
-                                        {tri->e[0][2], tri->e[1][2], tri->e[2][2]}};
+                                    {tri->e[0][1], tri->e[1][1], tri->e[2][1]},
+                                    {tri->e[0][2], tri->e[1][2], tri->e[2][2]}};
     pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
     return true;
 }
