@@ -389,38 +389,39 @@ HGL_PREFETCHES void prefetch_tris(const struct draw_job *j, size_t t, size_t t1)
     }
 }
 
-/* The prepared triangle p, every cache line of it: another thread may
- * have set it up, so that it is in that thread's cache, not this one's. */
-HGL_PREFETCHES void prefetch_prepared(const struct hgl_prepared *p)
-{
-    for (size_t o = 0; o < sizeof *p; o += 64)
-        __builtin_prefetch((const char *)p + o);
-    __builtin_prefetch((const char *)p + sizeof *p - 1);
-}
+/* How prefetch_slot asks for a line. */
+enum slot_use {
+    SLOT_READ,   /* to be read */
+    SLOT_WRITE,  /* to be written, as the CPU's plain prefetch does it */
+    SLOT_WRITE_W /* to be written, with PREFETCHW (which this CPU has) */
+};
 
-/* Ask for the line at a to be written (w: with PREFETCHW, which this CPU
- * has; else only to be read). */
-HGL_PREFETCHES void prefetch_write(char *a, bool w)
+/* Ask for the line at a. */
+HGL_PREFETCHES void prefetch_line(const char *a, enum slot_use use)
 {
 #if defined(__x86_64__) || defined(__i386__)
-    if (w)
+    if (use == SLOT_WRITE_W)
         __asm__ volatile("prefetchw %0" ::"m"(*a));
     else
-        __builtin_prefetch(a);
+        __builtin_prefetch(a); /* (x86's prefetch has no write form) */
 #else
-    (void)w;
-    __builtin_prefetch(a, 1);
+    if (use == SLOT_READ)
+        __builtin_prefetch(a);
+    else
+        __builtin_prefetch(a, 1);
 #endif
 }
 
-/* The same for slot p, to be written: the thread that drew it last may be
- * another, and until this one holds its lines its stores wait, and with
- * them the loads that they cannot answer. */
-HGL_PREFETCHES void prefetch_prepared_w(struct hgl_prepared *p, bool w)
+/* Every cache line of prepared triangle p.  To be read: another thread may
+ * have set it up, so that it is in that thread's cache, not this one's.
+ * To be written: the thread that drew it last may be another, and until
+ * this one holds its lines its stores wait, and with them the loads that
+ * they cannot answer. */
+HGL_PREFETCHES void prefetch_slot(const struct hgl_prepared *p, enum slot_use use)
 {
     for (size_t o = 0; o < sizeof *p; o += 64)
-        prefetch_write((char *)p + o, w);
-    prefetch_write((char *)p + sizeof *p - 1, w);
+        prefetch_line((const char *)p + o, use);
+    prefetch_line((const char *)p + sizeof *p - 1, use);
 }
 
 /* The rows of the small boxes of a group's drawn lanes after the first
@@ -552,8 +553,9 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
      * few slots over and over, in the cache, rather than a slot each. */
     size_t kept = 0;
     struct setup_group g = {.quad = hgl_box_quad_ok()};
+    const enum slot_use write_use = ctx->bin_prefetchw ? SLOT_WRITE_W : SLOT_WRITE;
     for (size_t k = 0; k < PREP_AHEAD && t0 + k < t1; k++)
-        prefetch_prepared_w(&ctx->batch_prep[t0 + k], ctx->bin_prefetchw);
+        prefetch_slot(&ctx->batch_prep[t0 + k], write_use);
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
         if (!prepare(j, t, t0, t1, made, &g, p))
@@ -561,7 +563,7 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
         span[n++] = box_tiles(p, tw, t0 + kept);
         kept++;
         if (t0 + kept + PREP_AHEAD < t1)
-            prefetch_prepared_w(p + PREP_AHEAD, ctx->bin_prefetchw);
+            prefetch_slot(p + PREP_AHEAD, write_use);
     }
     return n;
 }
@@ -730,7 +732,7 @@ static void raster_job(void *arg, int index, int count)
         const size_t m = tile_order(ctx, (int)b, count, order);
         for (size_t k = 0; k < m; k++) {
             if (k + PREP_AHEAD < m)
-                prefetch_prepared(&ctx->batch_prep[order[k + PREP_AHEAD]]);
+                prefetch_slot(&ctx->batch_prep[order[k + PREP_AHEAD]], SLOT_READ);
             hgl_raster_planned(&plan, &ctx->batch_prep[order[k]], r);
         }
     }
