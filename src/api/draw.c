@@ -412,16 +412,23 @@ HGL_PREFETCHES void prefetch_line(const char *a, enum slot_use use)
 #endif
 }
 
-/* Every cache line of prepared triangle p.  To be read: another thread may
- * have set it up, so that it is in that thread's cache, not this one's.
- * To be written: the thread that drew it last may be another, and until
- * this one holds its lines its stores wait, and with them the loads that
- * they cannot answer. */
-HGL_PREFETCHES void prefetch_slot(const struct hgl_prepared *p, enum slot_use use)
+/* The cache lines of prepared triangle p that the batch writes and reads
+ * (its first `bytes`, slot_bytes).  To be read: another thread may have
+ * set it up, so that it is in that thread's cache, not this one's.  To be
+ * written: the thread that drew it last may be another, and until this one
+ * holds its lines its stores wait, and with them the loads that they
+ * cannot answer. */
+HGL_PREFETCHES void prefetch_slot(const struct hgl_prepared *p, size_t bytes, enum slot_use use)
 {
-    for (size_t o = 0; o < sizeof *p; o += 64)
+    for (size_t o = 0; o < bytes; o += 64)
         prefetch_line((const char *)p + o, use);
-    prefetch_line((const char *)p + sizeof *p - 1, use);
+    prefetch_line((const char *)p + bytes - 1, use);
+}
+
+/* The bytes of a prepared triangle that a batch under st writes and reads. */
+static size_t slot_bytes(const struct hgl_raster_state *st)
+{
+    return st->nclip || st->fog ? sizeof(struct hgl_prepared) : HGL_PREPARED_PLAIN;
 }
 
 /* The rows of the small boxes of a group's drawn lanes after the first
@@ -554,8 +561,9 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
     size_t kept = 0;
     struct setup_group g = {.quad = hgl_box_quad_ok()};
     const enum slot_use write_use = ctx->bin_prefetchw ? SLOT_WRITE_W : SLOT_WRITE;
+    const size_t bytes = slot_bytes(j->st);
     for (size_t k = 0; k < PREP_AHEAD && t0 + k < t1; k++)
-        prefetch_slot(&ctx->batch_prep[t0 + k], write_use);
+        prefetch_slot(&ctx->batch_prep[t0 + k], bytes, write_use);
     for (size_t t = t0; t < t1; t++) {
         struct hgl_prepared *p = &ctx->batch_prep[t0 + kept];
         if (!prepare(j, t, t0, t1, made, &g, p))
@@ -563,7 +571,7 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
         span[n++] = box_tiles(p, tw, t0 + kept);
         kept++;
         if (t0 + kept + PREP_AHEAD < t1)
-            prefetch_slot(p + PREP_AHEAD, write_use);
+            prefetch_slot(p + PREP_AHEAD, bytes, write_use);
     }
     return n;
 }
@@ -726,13 +734,14 @@ static void raster_job(void *arg, int index, int count)
     /* 2: the tiles, each to the first thread free to take it, its own share first */
     uint32_t *order = ctx->bin_order + (size_t)index * BATCH; /* (the tile's triangles) */
     struct claim_state ts = claim_start((size_t)nt, index, count);
+    const size_t bytes = slot_bytes(j->st);
     for (size_t b; claim_next(ctx->claim_tile, &ts, &b);) {
         const int x0 = (int)b % tw * HGL_TILE_W, y0 = (int)b / tw * HGL_TILE_H;
         const struct hgl_rect r = {x0, y0, x0 + HGL_TILE_W, y0 + HGL_TILE_H};
         const size_t m = tile_order(ctx, (int)b, count, order);
         for (size_t k = 0; k < m; k++) {
             if (k + PREP_AHEAD < m)
-                prefetch_slot(&ctx->batch_prep[order[k + PREP_AHEAD]], SLOT_READ);
+                prefetch_slot(&ctx->batch_prep[order[k + PREP_AHEAD]], bytes, SLOT_READ);
             hgl_raster_planned(&plan, &ctx->batch_prep[order[k]], r);
         }
     }
@@ -798,7 +807,7 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     const size_t threads = ctx->pool_threads > 1 ? (size_t)ctx->pool_threads : 1;
     /* (each thread's rows on cache lines of their own) */
     ctx->bin_stride = (n + 1 + 15u) / 16u * 16u;
-    ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
+    ctx->batch_prep = aligned_alloc(64, BATCH * sizeof *ctx->batch_prep);
     ctx->bin_start = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_start);
     ctx->bin_pos = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_pos);
     ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* (every triangle in every tile) */

@@ -45,6 +45,7 @@
 #define HGL_RASTER_RASTER_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "fb/framebuffer.h"
@@ -246,7 +247,10 @@ static inline bool hgl_edge_inside(const double e[3], double px, double py)
 }
 
 /* A triangle ready for the pixel loop: what it interpolates and its
- * setup (the most read first, as in hgl_tri_setup). */
+ * setup (the most read first, as in hgl_tri_setup).  What the user clip
+ * planes and fog add (tri.clip, eye) comes last: without them a
+ * triangle's first HGL_PREPARED_PLAIN bytes are all that is written and
+ * read of it. */
 struct hgl_prepared {
     double S[3], T[3], Q[3];       /* texture planes: sum s_i e_i, t_i e_i, q_i e_i */
     float color[3][4];             /* the vertices' colors (smooth) */
@@ -257,6 +261,10 @@ struct hgl_prepared {
     struct hgl_tri_setup tri;
     float eye[3][3];               /* the vertices' eye positions (fog) */
 };
+#define HGL_PREPARED_PLAIN offsetof(struct hgl_prepared, tri.clip)
+_Static_assert(offsetof(struct hgl_prepared, tri.clip) + sizeof(double[HGL_MAX_CLIP_PLANES][3]) ==
+                   offsetof(struct hgl_prepared, eye),
+               "the clip planes and the eye positions come last");
 
 /* The screen is shared out between threads in tiles of HGL_TILE_W x
  * HGL_TILE_H pixels, aligned to multiples of those; a triangle's part in a
