@@ -133,6 +133,14 @@ struct hgl_claim {
     char pad[60];
 };
 
+/* What a thread counts of the triangles of a batch that it set up and that
+ * draw something (draw.c): how many, and their boxes' pixels (one to a
+ * cache line). */
+struct hgl_band_count {
+    _Alignas(64) uint64_t drawn;
+    uint64_t area;
+};
+
 struct hgl_context {
     GLenum error;                   /* first unread error, GL_NO_ERROR if none */
 
@@ -296,6 +304,14 @@ struct hgl_context {
     /* the next chunk and the next tile of each thread's share of them,
      * taken by that thread first and by the others once theirs are done */
     struct hgl_claim claim_chunk[HGL_POOL_MAX_THREADS], claim_tile[HGL_POOL_MAX_THREADS];
+    /* each thread's counts of the last batch the threads drew (draw.c,
+     * choose_bands): the triangles it set up that draw something, their
+     * boxes' pixels, and per row of tiles those whose part starts there
+     * (band_rows, a row of bin_stride per thread); band_tris, the batch's
+     * triangles */
+    struct hgl_band_count band_count[HGL_POOL_MAX_THREADS];
+    uint32_t *band_rows;
+    size_t band_tris;
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

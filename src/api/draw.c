@@ -263,7 +263,13 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
  * takes fewer chunks and tiles; the others take more.
  * So every triangle is set up once, by one thread, and every pixel is
  * written by one thread, in primitive order, with the same arithmetic as
- * with one thread: the image is bit-identical whatever the thread count. */
+ * with one thread: the image is bit-identical whatever the thread count.
+ * Or, where the batch before was a field of small triangles that nearly
+ * all draw something (choose_bands), the threads draw in bands of rows of
+ * tiles instead: each sets up the whole batch in order, as one thread
+ * does, and draws the triangles that meet its band there (draw_each).
+ * Each pixel is again written by one thread in primitive order, and no
+ * setup goes from one thread's cache to another's. */
 #define BATCH 4096
 #define SETUP_CHUNK 128           /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
@@ -289,6 +295,9 @@ struct draw_job {
                                      last provoking, as hgl_assemble makes them;
                                      batch_idx is not used */
     size_t seq_first;
+    bool bands;                   /* the threads draw in bands of rows (choose_bands):
+                                     thread i from pixel row band_y[i] up to band_y[i + 1] */
+    int band_y[HGL_POOL_MAX_THREADS + 1];
 };
 
 static struct hgl_pool *pool(struct hgl_context *ctx)
@@ -432,14 +441,15 @@ static size_t slot_bytes(const struct hgl_raster_state *st)
 }
 
 /* The rows of the small boxes of a group's drawn lanes after the first
- * (which is drawn at once), in the color buffer and the depth buffer
- * (depth): they are drawn one after the other, each after the one before
- * is done. */
+ * (which is drawn at once) that meet rows y0 up to y1, in the color buffer
+ * and the depth buffer (depth): they are drawn one after the other, each
+ * after the one before is done.  (Not the others: another thread draws
+ * them, and asking for its lines to write them would take them from it.) */
 HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struct hgl_box_quad *q,
-                                   bool depth)
+                                   bool depth, int y0, int y1)
 {
     for (int k = 1; k < 4; k++)
-        if (q->drawn >> k & 1u)
+        if ((q->drawn >> k & 1u) && q->y1[k] > y0 && q->y0[k] < y1)
             hgl_prefetch_small_rows(fb, (struct hgl_rect){q->x0[k], q->y0[k], q->x1[k], q->y1[k]},
                                     depth);
 }
@@ -449,13 +459,14 @@ HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struc
 struct setup_group {
     bool quad;
     const struct hgl_framebuffer *ahead; /* (one thread: the group's rows asked for, here) */
+    int band_y0, band_y1;                /* only triangles whose box meets these rows */
     const struct hgl_rvertex *vs[4][4]; /* each triangle's tri_rverts */
     struct hgl_box_quad q;
 };
 
 /* Set up triangle t of the chunk from t0 to t1 into p, in order (g: the
  * group it is in, made when t is the group's first); false when it draws
- * nothing. */
+ * nothing in g's rows. */
 static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                     const struct hgl_rvertex *v, struct setup_group *g, struct hgl_prepared *p)
 {
@@ -475,9 +486,12 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             }
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
             if (g->ahead)
-                prefetch_boxes(g->ahead, &g->q, j->st->depth_test);
+                prefetch_boxes(g->ahead, &g->q, j->st->depth_test, g->band_y0, g->band_y1);
         }
         vs = g->vs[lane];
+        if ((g->q.decided >> lane & 1u) && (g->q.drawn >> lane & 1u) &&
+            !(g->q.y1[lane] > g->band_y0 && g->q.y0[lane] < g->band_y1))
+            return false;
         if (g->q.finished >> lane & 1u) {
             if (!hgl_setup_quad(j->st, &g->q, lane, &p->tri))
                 return false;
@@ -490,11 +504,30 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             return hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
         }
     }
-    return hgl_prepare_box(j->st, vs[0], vs[1], vs[2], p) &&
-           hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
+    return hgl_prepare_box(j->st, vs[0], vs[1], vs[2], p) && p->tri.box.y1 > g->band_y0 &&
+           p->tri.box.y0 < g->band_y1 && hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
 }
 
 #define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
+
+/* A thread's counts of the batch it draws (choose_bands reads them). */
+struct tally {
+    struct hgl_band_count *c;
+    uint32_t *rows;
+};
+
+static struct tally thread_tally(struct hgl_context *ctx, int index)
+{
+    return (struct tally){&ctx->band_count[index], ctx->band_rows + (size_t)index * ctx->bin_stride};
+}
+
+/* A triangle of box `box` that draws something, its part from row y0 on. */
+static inline void tally_add(struct tally t, const struct hgl_rect *box, int y0)
+{
+    t.c->drawn++;
+    t.c->area += (uint64_t)(box->x1 - box->x0) * (uint64_t)(box->y1 - box->y0);
+    t.rows[(box->y0 > y0 ? box->y0 : y0) / HGL_TILE_H]++;
+}
 
 /* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
 static size_t chunk_end(const struct draw_job *j, size_t c)
@@ -546,7 +579,8 @@ static void bin_pass(const struct tile_span *span, size_t n, int tw, uint32_t *p
 /* Set up chunk c of the batch into its slots of batch_prep, and put the
  * tiles of its triangles that draw something at span[n] on, in order;
  * returns the new number of spans. */
-static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *span, size_t n)
+static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *span, size_t n,
+                          struct tally tl)
 {
     struct hgl_context *ctx = j->ctx;
     const int tw = ctx->fb.tiles_x;
@@ -559,7 +593,7 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
      * that a field of triangles mostly refused (sub-pixel ones) writes a
      * few slots over and over, in the cache, rather than a slot each. */
     size_t kept = 0;
-    struct setup_group g = {.quad = hgl_box_quad_ok()};
+    struct setup_group g = {.quad = hgl_box_quad_ok(), .band_y0 = INT_MIN, .band_y1 = INT_MAX};
     const enum slot_use write_use = ctx->bin_prefetchw ? SLOT_WRITE_W : SLOT_WRITE;
     const size_t bytes = slot_bytes(j->st);
     for (size_t k = 0; k < PREP_AHEAD && t0 + k < t1; k++)
@@ -569,6 +603,7 @@ static size_t setup_chunk(const struct draw_job *j, size_t c, struct tile_span *
         if (!prepare(j, t, t0, t1, made, &g, p))
             continue;
         span[n++] = box_tiles(p, tw, t0 + kept);
+        tally_add(tl, &p->tri.box, 0);
         kept++;
         if (t0 + kept + PREP_AHEAD < t1)
             prefetch_slot(p + PREP_AHEAD, bytes, write_use);
@@ -684,6 +719,37 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
     return n;
 }
 
+/* The batch's triangles set up one after the other, each drawn at once:
+ * every one with one thread; with the threads in bands (j->bands), those
+ * that meet thread index's band of rows, in it. */
+static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *plan, int index,
+                      int count)
+{
+    struct hgl_context *ctx = j->ctx;
+    struct hgl_prepared p;
+    struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
+    struct setup_group g = {.quad = hgl_box_quad_ok(), .ahead = &ctx->fb,
+                            .band_y0 = INT_MIN, .band_y1 = INT_MAX};
+    struct tally tl = {NULL, NULL};
+    if (count > 1) {
+        g.band_y0 = j->band_y[index];
+        g.band_y1 = j->band_y[index + 1];
+        tl = thread_tally(ctx, index);
+    }
+    const struct hgl_rect r = {INT_MIN, g.band_y0, INT_MAX, g.band_y1};
+    for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
+        const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
+        if (j->fused)
+            transform_tris(j, t0, t1, made);
+        for (size_t t = t0; t < t1; t++)
+            if (prepare(j, t, t0, t1, made, &g, &p)) {
+                if (tl.c)
+                    tally_add(tl, &p.tri.box, g.band_y0);
+                hgl_raster_planned(plan, &p, r);
+            }
+    }
+}
+
 static void raster_job(void *arg, int index, int count)
 {
     const struct draw_job *j = arg;
@@ -698,19 +764,8 @@ static void raster_job(void *arg, int index, int count)
         memset(&held, 0, sizeof held);
         plan.queue = &held;
     }
-    if (count == 1) { /* one thread: set up and draw each in turn */
-        struct hgl_prepared p;
-        struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
-        struct setup_group g = {.quad = hgl_box_quad_ok(), .ahead = &ctx->fb};
-        for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
-            const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
-            if (j->fused)
-                transform_tris(j, t0, t1, made);
-            for (size_t t = t0; t < t1; t++)
-                if (prepare(j, t, t0, t1, made, &g, &p))
-                    hgl_raster_planned(&plan, &p,
-                                       (struct hgl_rect){INT_MIN, INT_MIN, INT_MAX, INT_MAX});
-        }
+    if (count == 1 || j->bands) {
+        draw_each(j, &plan, index, count);
         hgl_raster_flush(&plan);
         return;
     }
@@ -721,12 +776,13 @@ static void raster_job(void *arg, int index, int count)
      * other in the arrays) */
     struct tile_span *span = ctx->bin_span + (size_t)index * BATCH;
     struct chunk_spans group[BATCH_CHUNKS];
+    const struct tally tl = thread_tally(ctx, index);
     size_t n = 0, ng = 0, c;
     struct claim_state cs = claim_start(chunks, index, count);
     while (claim_next(ctx->claim_chunk, &cs, &c)) {
         group[ng].chunk = c;
         group[ng].begin = n;
-        n = setup_chunk(j, c, span, n);
+        n = setup_chunk(j, c, span, n, tl);
         group[ng++].end = n;
     }
     bin_lists(ctx, index, span, group, ng);
@@ -789,6 +845,8 @@ void hgl_free_bins(struct hgl_context *ctx)
     free(ctx->bin_list);
     free(ctx->bin_span);
     free(ctx->bin_order);
+    free(ctx->band_rows);
+    ctx->band_rows = NULL;
     ctx->batch_prep = NULL;
     ctx->bin_start = ctx->bin_pos = ctx->bin_list = ctx->bin_order = NULL;
     ctx->bin_span = NULL;
@@ -813,11 +871,12 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* (every triangle in every tile) */
     ctx->bin_span = malloc(threads * BATCH * sizeof *ctx->bin_span);
     ctx->bin_order = malloc(threads * BATCH * sizeof *ctx->bin_order);
+    ctx->band_rows = calloc(threads * ctx->bin_stride, sizeof *ctx->band_rows);
     ctx->bin_tiles = nt;
     ctx->bin_threads = (int)threads;
     ctx->bin_prefetchw = hgl_cpu_prefetchw();
     if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list && ctx->bin_span &&
-        ctx->bin_order)
+        ctx->bin_order && ctx->band_rows)
         return true;
     hgl_free_bins(ctx);
     return false;
@@ -838,6 +897,75 @@ static bool bins_for_run(struct hgl_context *ctx)
     return true;
 }
 
+/* Pixels a box has on average, at most, in a batch that the threads draw
+ * in bands; and the share of the triangles set up that must draw
+ * something (BAND_DRAWN_NUM / BAND_DRAWN_DEN). */
+#define BAND_BOX_PIXELS 64
+#define BAND_DRAWN_NUM 3
+#define BAND_DRAWN_DEN 4
+
+/* The triangles of the batch before, over the threads' rows, that have
+ * their part from tile row r on (tally_add). */
+static uint64_t band_weight(const struct hgl_context *ctx, int count, int r)
+{
+    uint64_t w = 0;
+    for (int i = 0; i < count; i++)
+        w += ctx->band_rows[(size_t)i * ctx->bin_stride + (size_t)r];
+    return w;
+}
+
+/* Whether the count threads draw batch j in bands of rows rather than in
+ * tiles after binning, and the bands; from the counts of the batch the
+ * threads drew before (cleared here for this one's).
+ * In bands, each thread sets up the whole batch in order and draws what
+ * meets its band: no setup is made in one thread's cache and read from
+ * another's, for the cost of finding the box (and, fused, transforming the
+ * vertices) of every triangle on every thread.  That pays where nearly
+ * every triangle draws a few pixels, each set up where it is transformed
+ * (fused: a field of small triangles); where most are refused (sub-pixel
+ * ones) or big, the boxes and the pixels are the work, and tiles share
+ * them better.  The bands are rows of whole tiles (the tiles' depth bounds
+ * and deferred clears are then each one thread's), with about as many of
+ * the batch before's triangles in each. */
+static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
+{
+    const int count = ctx->pool_threads, ty = ctx->fb.tiles_y;
+    uint64_t drawn = 0, area = 0;
+    for (int i = 0; i < count; i++) {
+        drawn += ctx->band_count[i].drawn;
+        area += ctx->band_count[i].area;
+    }
+    const uint64_t tris = ctx->band_tris;
+    j->bands = hgl_pool_bands == HGL_BANDS_ALWAYS ||
+               (hgl_pool_bands == HGL_BANDS_AUTO && j->fused && tris > 0 &&
+                drawn * BAND_DRAWN_DEN >= tris * BAND_DRAWN_NUM && area <= drawn * BAND_BOX_PIXELS);
+    if (j->bands) {
+        uint64_t total = 0;
+        for (int r = 0; r < ty; r++)
+            total += band_weight(ctx, count, r);
+        j->band_y[0] = INT_MIN;
+        j->band_y[count] = INT_MAX;
+        uint64_t sum = 0;
+        int r = 0;
+        for (int k = 1; k < count; k++) {
+            if (total == 0) { /* (as many rows each) */
+                j->band_y[k] = ty * k / count * HGL_TILE_H;
+                continue;
+            }
+            const uint64_t want = total * (uint64_t)k / (uint64_t)count;
+            while (r < ty && sum + band_weight(ctx, count, r) <= want)
+                sum += band_weight(ctx, count, r++);
+            j->band_y[k] = r * HGL_TILE_H;
+        }
+    }
+    for (int i = 0; i < count; i++) {
+        ctx->band_count[i].drawn = ctx->band_count[i].area = 0;
+        memset(ctx->band_rows + (size_t)i * ctx->bin_stride, 0,
+               ctx->bin_stride * sizeof *ctx->band_rows);
+    }
+    ctx->band_tris = j->ntris;
+}
+
 /* (not inline: emit_triangle, which calls it once a batch, runs once a
  * triangle, and would save and restore registers for it each time) */
 #if defined(__GNUC__)
@@ -853,6 +981,7 @@ static void flush_batch(struct draw_job *j)
     /* (small_batch reads the vertices, which a fused batch has yet to
      * transform) */
     if (pl && (j->fused || !small_batch(j)) && bins_for_run(ctx)) {
+        choose_bands(ctx, j);
         hgl_pool_run(pl, raster_job, j);
     } else {
         raster_job(j, 0, 1); /* (also if the bins could not be allocated) */
@@ -1058,6 +1187,7 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
         job.seq = true;
         job.fused = !remap;
         job.ntris = n / 3;
+        choose_bands(ctx, &job);
         hgl_pool_run(pl, transform_raster_job, &job);
         return;
     }

@@ -45,6 +45,7 @@ static unsigned spin_while(const atomic_uint *v, unsigned x, bool equal)
 #define MAX_THREADS HGL_POOL_MAX_THREADS
 
 bool hgl_pool_claim_backward = false;
+enum hgl_bands hgl_pool_bands = HGL_BANDS_AUTO;
 
 struct hgl_pool {
     int threads;

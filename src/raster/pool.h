@@ -41,6 +41,13 @@ void hgl_pool_barrier(struct hgl_pool *pool);
  * thread sets up its chunks out of their order). */
 extern bool hgl_pool_claim_backward;
 
+/* How the threads share a batch of triangles (src/api/draw.c): as the
+ * counts of the batch before say (HGL_BANDS_AUTO, the default), always in
+ * tiles after binning (HGL_BANDS_NEVER) or always in bands of rows
+ * (HGL_BANDS_ALWAYS).  The tests set it, to draw every scene both ways. */
+enum hgl_bands { HGL_BANDS_AUTO, HGL_BANDS_NEVER, HGL_BANDS_ALWAYS };
+extern enum hgl_bands hgl_pool_bands;
+
 /* Thread index's share [*lo, *hi) of n items split in count contiguous
  * ranges, in order. */
 static inline void hgl_pool_range(size_t n, int index, int count, size_t *lo, size_t *hi)

@@ -1,7 +1,7 @@
 /*
  * test_parallel.c - big draws, large enough for hgl to set up and rasterize
- * triangles on several threads (HGL_NUM_THREADS=3 here, bands of rows per
- * thread), checked against references computed here:
+ * triangles on several threads (HGL_NUM_THREADS=3 here), checked against
+ * references computed here:
  *
  *  - a 256x256 window tiled by ~32000 triangles (GL_TRIANGLES, alternating
  *    diagonals, vertices on pixel centres) and by GL_TRIANGLE_STRIP rows:
@@ -16,6 +16,8 @@
  *    array: at every pixel the color of the last one covering it, so that
  *    the threads' parts of the batch are drawn in the array's order (also
  *    with each thread's chunks set up out of their order).
+ * Each runs twice: with the threads' batches drawn in tiles after binning,
+ * and in bands of rows (hgl_pool_bands).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -68,6 +70,15 @@ static int group_teardown(void **state)
     return 0;
 }
 
+/* How the threads share the batches: the test's state. */
+static enum hgl_bands in_tiles = HGL_BANDS_NEVER, in_bands = HGL_BANDS_ALWAYS;
+
+static void use_bands(void **state)
+{
+    hgl_pool_bands = *(const enum hgl_bands *)*state;
+    print_message("batches drawn in %s\n", hgl_pool_bands == HGL_BANDS_ALWAYS ? "bands" : "tiles");
+}
+
 /* ---- tiling ------------------------------------------------------------------- */
 
 static void check_tiling(const unsigned char *alpha, int64_t lo, int64_t hi, const char *what)
@@ -97,7 +108,7 @@ static void check_tiling(const unsigned char *alpha, int64_t lo, int64_t hi, con
 
 static void test_big_tilings(void **state)
 {
-    (void)state;
+    use_bands(state);
     static unsigned char alpha[W * H];
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -160,7 +171,7 @@ static void test_big_tilings(void **state)
 
 static void test_depth_scene(void **state)
 {
-    (void)state;
+    use_bands(state);
     static struct cv tris[NTRI][3];
     static struct poly polys[NTRI];
     static float best[W * H], second[W * H];
@@ -303,7 +314,7 @@ static void test_depth_scene(void **state)
 #define NORDER 12000
 static void test_draw_order(void **state)
 {
-    (void)state;
+    use_bands(state);
     static struct cv tris[NORDER][3];
     static struct poly polys[NORDER];
     static GLfloat pos[NORDER * 3][4];
@@ -399,9 +410,12 @@ static void test_draw_order(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_big_tilings),
-        cmocka_unit_test(test_depth_scene),
-        cmocka_unit_test(test_draw_order),
+        {"test_big_tilings in tiles", test_big_tilings, NULL, NULL, &in_tiles},
+        {"test_big_tilings in bands", test_big_tilings, NULL, NULL, &in_bands},
+        {"test_depth_scene in tiles", test_depth_scene, NULL, NULL, &in_tiles},
+        {"test_depth_scene in bands", test_depth_scene, NULL, NULL, &in_bands},
+        {"test_draw_order in tiles", test_draw_order, NULL, NULL, &in_tiles},
+        {"test_draw_order in bands", test_draw_order, NULL, NULL, &in_bands},
     };
     return cmocka_run_group_tests_name("raster_parallel", tests, group_setup, group_teardown);
 }

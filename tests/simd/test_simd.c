@@ -38,6 +38,7 @@
 #include "fragment/texture.h"
 #include "raster/kernels.h"
 #include "raster/kern_ftex.h"
+#include "raster/pool.h"
 #include "raster/raster.h"
 
 static const char *const names[] = {"c", "sse2", "avx2"};
@@ -1009,24 +1010,32 @@ static void test_scenes_identical(void **state)
                 drawn += memcmp(ref + ((size_t)k * W * H + p) * 4, "\0\0\0\0", 4) != 0;
             assert_true(drawn > (size_t)W * H / 10);
         }
+        /* with threads, the batches shared as their counts say, in tiles
+         * and in bands of rows (draw.c) */
+        static const enum hgl_bands modes[] = {HGL_BANDS_AUTO, HGL_BANDS_NEVER, HGL_BANDS_ALWAYS};
+        static const char *const mode_names[] = {"as counted", "tiles", "bands"};
         for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-            for (int threads = 1; threads <= 3; threads++) {
-                if (!hgl_kernels_force(names[i]))
-                    continue;
-                char t[8];
-                snprintf(t, sizeof t, "%d", threads);
-                setenv("HGL_NUM_THREADS", t, 1);
-                memset(zimg, 0, csize);
-                render_all(bits[b], img, zimg, &zbytes);
-                for (int k = 0; k < NSCENES; k++) {
-                    size_t off = (size_t)k * W * H * 4;
-                    if (memcmp(ref + off, img + off, (size_t)W * H * 4) != 0 ||
-                        memcmp((unsigned char *)zref + off, (unsigned char *)zimg + off, zbytes) != 0)
-                        fail_msg("scene %d, %d-bit depth: %s at %d threads differs from c", k,
-                                 bits[b], names[i], threads);
+            for (int threads = 1; threads <= 3; threads++)
+                for (int m = 0; m < (threads > 1 ? 3 : 1); m++) {
+                    if (!hgl_kernels_force(names[i]))
+                        continue;
+                    char t[8];
+                    snprintf(t, sizeof t, "%d", threads);
+                    setenv("HGL_NUM_THREADS", t, 1);
+                    hgl_pool_bands = modes[m];
+                    memset(zimg, 0, csize);
+                    render_all(bits[b], img, zimg, &zbytes);
+                    hgl_pool_bands = HGL_BANDS_AUTO;
+                    for (int k = 0; k < NSCENES; k++) {
+                        size_t off = (size_t)k * W * H * 4;
+                        if (memcmp(ref + off, img + off, (size_t)W * H * 4) != 0 ||
+                            memcmp((unsigned char *)zref + off, (unsigned char *)zimg + off,
+                                   zbytes) != 0)
+                            fail_msg("scene %d, %d-bit depth: %s at %d threads (%s) differs from c",
+                                     k, bits[b], names[i], threads, mode_names[m]);
+                    }
+                    compared++;
                 }
-                compared++;
-            }
     }
     print_message("simd: %d renders compared byte for byte\n", compared);
     assert_true(hgl_kernels_force("c"));
