@@ -481,8 +481,14 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             const size_t n = t1 - t < 4 ? t1 - t : 4;
             const struct hgl_rvertex *tri[4][3];
             for (size_t k = 0; k < n; k++) {
-                tri_rverts(j, t + k, t0, v, g->vs[k]);
-                memcpy(tri[k], g->vs[k], sizeof tri[k]);
+                /* (each pointer stored where it is read, one by one: a copy
+                 * of several at once would wait for their stores to land) */
+                const struct hgl_rvertex *vk[4];
+                tri_rverts(j, t + k, t0, v, vk);
+                for (int i = 0; i < 4; i++)
+                    g->vs[k][i] = vk[i];
+                for (int i = 0; i < 3; i++)
+                    tri[k][i] = vk[i];
             }
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
             if (g->ahead)
