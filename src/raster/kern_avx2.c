@@ -1300,24 +1300,38 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         /* the depth stage (depth_avx2's operations) */
         const double rz = b->z[1] * py + b->z[2];
         uint32_t zv[8];
+        __m128i zq[2];
         unsigned ok = 0;
         for (int h = 0; h < halves; h++) {
+            zq[h] = _mm_setzero_si128();
             if (!(row >> (4 * h) & 15u))
                 continue;
             const __m128i z = depth_values4(d, _mm256_mul_pd(_mm256_set1_pd(b->z[0]), px[h]), rz);
             const int n = b->w - 4 * h < 4 ? b->w - 4 * h : 4;
             const __m128i m = depth_pass4(d, z, tiny_load(zrow + 4 * h, n));
             ok |= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)) << (4 * h);
-            _mm_storeu_si128((__m128i *)(void *)(zv + 4 * h), z);
+            zq[h] = z;
+            if (c)
+                _mm_storeu_si128((__m128i *)(void *)(zv + 4 * h), z);
         }
         row &= ok;
         pass[j] = row;
         if (!row)
             continue;
         if (!c) {
+            /* (textured: the depth of the passing lanes written from the
+             * vectors under a mask, not lane by lane in a loop over the
+             * row's pixels, whose count a field of small triangles makes as
+             * good as random, from a copy just stored.  Smooth, the color
+             * stage's loop below writes them with the colors: written
+             * under a mask there too, or the colors a channel a vector, the
+             * bunny was no faster.) */
+            const __m128i bit = _mm_setr_epi32(1, 2, 4, 8);
             if (d->write)
-                for (unsigned q = row; q; q &= q - 1)
-                    zrow[__builtin_ctz(q)] = zv[__builtin_ctz(q)];
+                for (int h = 0; h < halves; h++) {
+                    const __m128i sel = _mm_and_si128(_mm_set1_epi32((int)(row >> (4 * h) & 15u)), bit);
+                    _mm_maskstore_epi32((int *)(void *)(zrow + 4 * h), _mm_cmpeq_epi32(sel, bit), zq[h]);
+                }
             continue;
         }
         /* the color stage (color_avx2's), a pixel's four channels a vector */
