@@ -139,6 +139,7 @@ struct hgl_claim {
 struct hgl_band_count {
     _Alignas(64) uint64_t drawn;
     uint64_t area;
+    uint64_t ns; /* in bands: the time it took to draw them (else 0) */
 };
 
 struct hgl_context {
@@ -312,6 +313,8 @@ struct hgl_context {
     struct hgl_band_count band_count[HGL_POOL_MAX_THREADS];
     uint32_t *band_rows;
     size_t band_tris;
+    double band_share[HGL_POOL_MAX_THREADS]; /* each thread's share of the last bands */
+    bool band_timed;                /* band_share from the threads' times */
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -10,6 +10,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "math/matrix.h"
 #include "raster/pool.h"
@@ -516,6 +517,14 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
 
 #define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
 
+/* A monotonic clock, in nanoseconds. */
+static uint64_t now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
+}
+
 /* A thread's counts of the batch it draws (choose_bands reads them). */
 struct tally {
     struct hgl_band_count *c;
@@ -743,6 +752,7 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
         tl = thread_tally(ctx, index);
     }
     const struct hgl_rect r = {INT_MIN, g.band_y0, INT_MAX, g.band_y1};
+    const uint64_t start = count > 1 ? now_ns() : 0;
     for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
         const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
         if (j->fused)
@@ -754,6 +764,8 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
                 hgl_raster_planned(plan, &p, r);
             }
     }
+    if (tl.c)
+        tl.c->ns = now_ns() - start;
 }
 
 static void raster_job(void *arg, int index, int count)
@@ -931,8 +943,8 @@ static uint64_t band_weight(const struct hgl_context *ctx, int count, int r)
  * (fused: a field of small triangles); where most are refused (sub-pixel
  * ones) or big, the boxes and the pixels are the work, and tiles share
  * them better.  The bands are rows of whole tiles (the tiles' depth bounds
- * and deferred clears are then each one thread's), with about as many of
- * the batch before's triangles in each. */
+ * and deferred clears are then each one thread's), with the batch before's
+ * triangles shared out between them as fast as each thread drew. */
 static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
 {
     const int count = ctx->pool_threads, ty = ctx->fb.tiles_y;
@@ -946,26 +958,55 @@ static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
                (hgl_pool_bands == HGL_BANDS_AUTO && j->fused && tris > 0 &&
                 drawn * BAND_DRAWN_DEN >= tris * BAND_DRAWN_NUM && area <= drawn * BAND_BOX_PIXELS);
     if (j->bands) {
+        /* Each thread's share of the triangles: as many each, or after a
+         * run in bands, in proportion to how many each drew in a
+         * nanosecond then (one core of the machine may be slower than the
+         * other, for a while), averaged with the share before, and at
+         * least a quarter of an even share (an empty band's thread has a
+         * rate to measure again soon). */
+        double share[HGL_POOL_MAX_THREADS], sum = 0.0;
+        bool timed = true;
+        for (int i = 0; i < count; i++)
+            timed = timed && ctx->band_count[i].ns > 0 && ctx->band_count[i].drawn > 0;
+        for (int i = 0; i < count; i++) {
+            share[i] = timed ? (double)ctx->band_count[i].drawn / (double)ctx->band_count[i].ns : 1.0;
+            sum += share[i];
+        }
+        double floor_sum = 0.0;
+        for (int i = 0; i < count; i++) {
+            share[i] /= sum;
+            if (timed && ctx->band_timed)
+                share[i] = 0.5 * (share[i] + ctx->band_share[i]);
+            if (share[i] < 0.25 / count)
+                share[i] = 0.25 / count;
+            floor_sum += share[i];
+        }
+        for (int i = 0; i < count; i++)
+            ctx->band_share[i] = share[i] /= floor_sum;
+        ctx->band_timed = timed;
+        /* the bands: rows of tiles, each row to the band that holds most
+         * of its triangles at the shares' cumulative sums */
         uint64_t total = 0;
         for (int r = 0; r < ty; r++)
             total += band_weight(ctx, count, r);
         j->band_y[0] = INT_MIN;
         j->band_y[count] = INT_MAX;
-        uint64_t sum = 0;
+        double upto = 0.0, sum_w = 0.0;
         int r = 0;
         for (int k = 1; k < count; k++) {
-            if (total == 0) { /* (as many rows each) */
-                j->band_y[k] = ty * k / count * HGL_TILE_H;
+            upto += share[k - 1];
+            if (total == 0) { /* (rows in proportion) */
+                j->band_y[k] = (int)(ty * upto + 0.5) * HGL_TILE_H;
                 continue;
             }
-            const uint64_t want = total * (uint64_t)k / (uint64_t)count;
-            while (r < ty && sum + band_weight(ctx, count, r) <= want)
-                sum += band_weight(ctx, count, r++);
+            const double want = (double)total * upto;
+            while (r < ty && sum_w + 0.5 * (double)band_weight(ctx, count, r) < want)
+                sum_w += (double)band_weight(ctx, count, r++);
             j->band_y[k] = r * HGL_TILE_H;
         }
     }
     for (int i = 0; i < count; i++) {
-        ctx->band_count[i].drawn = ctx->band_count[i].area = 0;
+        ctx->band_count[i].drawn = ctx->band_count[i].area = ctx->band_count[i].ns = 0;
         memset(ctx->band_rows + (size_t)i * ctx->bin_stride, 0,
                ctx->bin_stride * sizeof *ctx->band_rows);
     }
