@@ -646,7 +646,7 @@ bool hgl_setup_quad(const struct hgl_raster_state *st, const struct hgl_box_quad
     tri->det = q->det[lane];
     if (!facing_kept(st, tri))
         return false;
-    tri->sign = tri->det > 0.0 ? 1.0 : -1.0;
+    tri->sign = copysign(1.0, tri->det); /* (as hgl_setup_finish: not 0, and no branch) */
     tri->test_depth_planes = !(q->between >> lane & 1u);
     for (int k = 0; k < 3; k++) {
         tri->band[k] = q->band[k][lane];
