@@ -768,12 +768,28 @@ static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t l
                            *ta = &ctx->texcoord_array;
     const size_t n = hi - lo;
     const void *pos[HGL_SOURCE_RUN], *col[HGL_SOURCE_RUN], *tex[HGL_SOURCE_RUN];
-    for (size_t k = 0; k < n; k++) {
-        const size_t i =
-            e->elem ? e->elem[lo + k] : draw_element(e->indices, e->itype, e->first, lo + k);
-        pos[k] = element_at(pa, e->st.pos, i);
-        col[k] = ca->enabled ? element_at(ca, e->st.color, i) : ctx->current_color;
-        tex[k] = ta->enabled ? element_at(ta, e->st.tex, i) : ctx->current_texcoord;
+    if (!e->elem && !e->indices) {
+        /* glDrawArrays: elements first + lo on, each array's a stride
+         * after the one before (a disabled one's current value: stride 0),
+         * in a loop with no choice in it */
+        const size_t i0 = e->first + lo;
+        const char *p = element_at(pa, e->st.pos, i0);
+        const char *c = ca->enabled ? element_at(ca, e->st.color, i0) : (const char *)ctx->current_color;
+        const char *t = ta->enabled ? element_at(ta, e->st.tex, i0) : (const char *)ctx->current_texcoord;
+        const size_t ps = e->st.pos, cs = ca->enabled ? e->st.color : 0, ts = ta->enabled ? e->st.tex : 0;
+        for (size_t k = 0; k < n; k++) {
+            pos[k] = p + k * ps;
+            col[k] = c + k * cs;
+            tex[k] = t + k * ts;
+        }
+    } else {
+        for (size_t k = 0; k < n; k++) {
+            const size_t i =
+                e->elem ? e->elem[lo + k] : draw_element(e->indices, e->itype, e->first, lo + k);
+            pos[k] = element_at(pa, e->st.pos, i);
+            col[k] = ca->enabled ? element_at(ca, e->st.color, i) : ctx->current_color;
+            tex[k] = ta->enabled ? element_at(ta, e->st.tex, i) : ctx->current_texcoord;
+        }
     }
     hgl_transform_plain(vs, n, pos, col, !ca->enabled || ca->size == 4, tex,
                         !ta->enabled || ta->size == 4, out);
