@@ -441,6 +441,12 @@ static size_t slot_bytes(const struct hgl_raster_state *st)
     return st->nclip || st->fog ? sizeof(struct hgl_prepared) : HGL_PREPARED_PLAIN;
 }
 
+/* Do rows y0 up to y1 meet rows b0 up to b1 (a band)? */
+static inline bool rows_meet(int y0, int y1, int b0, int b1)
+{
+    return y1 > b0 && y0 < b1;
+}
+
 /* The rows of the small boxes of a group's drawn lanes after the first
  * (which is drawn at once) that meet rows y0 up to y1, in the color buffer
  * and the depth buffer (depth): they are drawn one after the other, each
@@ -450,7 +456,7 @@ HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struc
                                    bool depth, int y0, int y1)
 {
     for (int k = 1; k < 4; k++)
-        if ((q->drawn >> k & 1u) && q->y1[k] > y0 && q->y0[k] < y1)
+        if ((q->drawn >> k & 1u) && rows_meet(q->y0[k], q->y1[k], y0, y1))
             hgl_prefetch_small_rows(fb, (struct hgl_rect){q->x0[k], q->y0[k], q->x1[k], q->y1[k]},
                                     depth);
 }
@@ -497,7 +503,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
         }
         vs = g->vs[lane];
         if ((g->q.decided >> lane & 1u) && (g->q.drawn >> lane & 1u) &&
-            !(g->q.y1[lane] > g->band_y0 && g->q.y0[lane] < g->band_y1))
+            !rows_meet(g->q.y0[lane], g->q.y1[lane], g->band_y0, g->band_y1))
             return false;
         if (g->q.finished >> lane & 1u) {
             if (!hgl_setup_quad(j->st, &g->q, lane, &p->tri))
@@ -511,8 +517,9 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             return hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
         }
     }
-    return hgl_prepare_box(j->st, vs[0], vs[1], vs[2], p) && p->tri.box.y1 > g->band_y0 &&
-           p->tri.box.y0 < g->band_y1 && hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
+    return hgl_prepare_box(j->st, vs[0], vs[1], vs[2], p) &&
+           rows_meet(p->tri.box.y0, p->tri.box.y1, g->band_y0, g->band_y1) &&
+           hgl_prepare_finish(j->st, vs[0], vs[1], vs[2], vs[3], p);
 }
 
 #define BATCH_CHUNKS ((BATCH + SETUP_CHUNK - 1) / SETUP_CHUNK)
@@ -883,7 +890,7 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     const size_t threads = ctx->pool_threads > 1 ? (size_t)ctx->pool_threads : 1;
     /* (each thread's rows on cache lines of their own) */
     ctx->bin_stride = (n + 1 + 15u) / 16u * 16u;
-    ctx->batch_prep = aligned_alloc(64, BATCH * sizeof *ctx->batch_prep);
+    ctx->batch_prep = malloc(BATCH * sizeof *ctx->batch_prep);
     ctx->bin_start = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_start);
     ctx->bin_pos = aligned_alloc(64, threads * ctx->bin_stride * sizeof *ctx->bin_pos);
     ctx->bin_list = malloc(BATCH * n * sizeof *ctx->bin_list); /* (every triangle in every tile) */
