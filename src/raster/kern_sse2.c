@@ -407,8 +407,7 @@ HGL_SSE2_ATTR static void ftex_sse2(const struct hgl_ftex_args *f, int x0, int n
     }
 }
 
-/* (the small box's stages: the plain C ones; two doubles a vector gain
- * little on boxes of a few pixels) */
+/* A small box's texture stage: ftex_sse2 row by row. */
 HGL_SSE2_ATTR static void ftex_box_sse2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
                                         uint8_t *color, size_t stride, struct hgl_ftex_queue *q)
 {
@@ -416,6 +415,8 @@ HGL_SSE2_ATTR static void ftex_box_sse2(struct hgl_ftex_args *f, const struct hg
     hgl_ftex_rows(ftex_sse2, f, b, color, stride);
 }
 
+/* (the tiny stage: the plain C one; two doubles a vector gain little on
+ * boxes of a few pixels) */
 const struct hgl_kernels hgl_kernels_sse2 = {"sse2",      cov_sse2,       depth_sse2,
                                              color_sse2,  zrange_sse2,    hgl_bilinear_c,
                                              hgl_trilinear_c, ftex_sse2,  hgl_tiny_c,
