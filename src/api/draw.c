@@ -741,6 +741,26 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
     return n;
 }
 
+/* In bands, fused: the vertices of the triangles of t0 .. t1 - 1 (at most
+ * SETUP_CHUNK) that may draw in rows b0 up to b1 (hgl_band_keep: the
+ * others are drawn by the other bands' threads, and this one neither finds
+ * their boxes nor sets them up), into out as transform_tris puts them,
+ * packed: the k-th kept triangle's at out[3 k]; returns how many.  (Every
+ * vertex is transformed whole: the clip coordinates of all, then the rest
+ * of the kept ones' only, was slower, the arrays' lines read twice.) */
+static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, int b0, int b1,
+                        struct hgl_rvertex *out)
+{
+    _Static_assert(SETUP_CHUNK <= 256, "hgl_band_keep numbers a chunk's triangles in a byte");
+    uint8_t keep[SETUP_CHUNK];
+    transform_tris(j, t0, t1, out);
+    const size_t kept = hgl_band_keep(j->st, out, t1 - t0, b0, b1, keep);
+    for (size_t k = 0; k < kept; k++)
+        if (keep[k] != k)
+            memcpy(out + 3 * k, out + 3 * keep[k], 3 * sizeof *out);
+    return kept;
+}
+
 /* The batch's triangles set up one after the other, each drawn at once:
  * every one with one thread; with the threads in bands (j->bands), those
  * that meet thread index's band of rows, in it. */
@@ -761,8 +781,10 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     const struct hgl_rect r = {INT_MIN, g.band_y0, INT_MAX, g.band_y1};
     const uint64_t start = count > 1 ? now_ns() : 0;
     for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
-        const size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
-        if (j->fused)
+        size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
+        if (j->fused && count > 1) /* (in bands: the triangles that may meet the band) */
+            t1 = t0 + band_tris(j, t0, t1, g.band_y0, g.band_y1, made);
+        else if (j->fused)
             transform_tris(j, t0, t1, made);
         for (size_t t = t0; t < t1; t++)
             if (prepare(j, t, t0, t1, made, &g, &p)) {

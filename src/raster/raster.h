@@ -232,6 +232,17 @@ struct hgl_box_quad {
 bool hgl_box_quad_ok(void);
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],
                     int n, struct hgl_box_quad *q);
+/* Which of n triangles (triangle t's vertices v[3 t .. 3 t + 2], n <= 256)
+ * may draw a pixel in rows b0 up to b1, a band: their numbers, in order,
+ * into keep[0 ..] (n bytes); returns how many.  A triangle is left out
+ * only when its three vertices are all in front of the eye (w > 0) and
+ * all more than two rows below b0 or all more than two rows above b1, at
+ * window y = Y / w with hgl_blinn_quad's Y = y sy + w oy: its window
+ * triangle, and every box found for it, is then outside the band, the
+ * margin being far wider than any rounding of these values.  Each path
+ * (C, AVX2) keeps the same triangles. */
+size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
+                     int b0, int b1, uint8_t *keep);
 /* hgl_setup_box of a drawn lane of q, from its folded vertices and box. */
 bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
                         struct hgl_tri_setup *tri);

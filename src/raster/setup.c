@@ -344,12 +344,72 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
     return edges_kept(st, tri, det, (const double(*)[3])mag);
 }
 
+/* hgl_band_keep's test of one triangle: 1 to keep it. */
+static inline unsigned band_keep1(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
+                                  double lo, double hi)
+{
+    unsigned below = 1, above = 1; /* (& of each test, not &&: no branches) */
+    for (int i = 0; i < 3; i++) {
+        const double w = v[i].clip[3], Y = v[i].clip[1] * st->sy + w * st->oy;
+        const unsigned front = w > 0.0;
+        below &= front & (Y < lo * w);
+        above &= front & (Y > hi * w);
+    }
+    return !(below | above);
+}
+
+#define BAND_MARGIN 2.0
+
+static size_t band_keep_c(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
+                          size_t from, size_t n, double lo, double hi, size_t kept, uint8_t *keep)
+{
+    for (size_t t = from; t < n; t++) {
+        keep[kept] = (uint8_t)t;
+        kept += band_keep1(st, v + 3 * t, lo, hi);
+    }
+    return kept;
+}
+
 #if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 
 #include "kernels.h"
 
 #define AVX2 __attribute__((target("avx2")))
+
+/* hgl_band_keep four triangles at a time, band_keep1's operations a
+ * triangle a lane (the same bits), the kept ones' numbers written four
+ * bytes at a time from a table of the 16 masks. */
+AVX2 static size_t band_keep_avx2(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
+                                  size_t n, double lo, double hi, uint8_t *keep)
+{
+    static const uint32_t packed[16] = {
+        0,          0,          1,          0x100,      2,          0x200,      0x201,      0x20100,
+        3,          0x300,      0x301,      0x30100,    0x302,      0x30200,    0x30201,    0x3020100};
+    const __m256d sy = _mm256_set1_pd(st->sy), oy = _mm256_set1_pd(st->oy);
+    const __m256d vlo = _mm256_set1_pd(lo), vhi = _mm256_set1_pd(hi), zero = _mm256_setzero_pd();
+    size_t kept = 0, t = 0;
+    for (; t + 4 <= n; t += 4) {
+        __m256d below = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), above = below;
+        for (int i = 0; i < 3; i++) {
+            const struct hgl_rvertex *a = v + 3 * t + i;
+            /* y and w of the four triangles' vertex i */
+            const __m128 A = _mm_loadu_ps(a[0].clip), B = _mm_loadu_ps(a[3].clip);
+            const __m128 C = _mm_loadu_ps(a[6].clip), D = _mm_loadu_ps(a[9].clip);
+            const __m128 y = _mm_movehl_ps(_mm_unpacklo_ps(C, D), _mm_unpacklo_ps(A, B));
+            const __m256d W = _mm256_cvtps_pd(_mm_movehl_ps(_mm_unpackhi_ps(C, D), _mm_unpackhi_ps(A, B)));
+            const __m256d Y = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(y), sy), _mm256_mul_pd(W, oy));
+            const __m256d front = _mm256_cmp_pd(W, zero, _CMP_GT_OQ);
+            below = _mm256_and_pd(below, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vlo, W), _CMP_LT_OQ)));
+            above = _mm256_and_pd(above, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vhi, W), _CMP_GT_OQ)));
+        }
+        const unsigned m = 15u & ~(unsigned)_mm256_movemask_pd(_mm256_or_pd(below, above));
+        const uint32_t at = packed[m] + (uint32_t)t * 0x01010101u;
+        memcpy(keep + kept, &at, 4);
+        kept += (size_t)__builtin_popcount(m);
+    }
+    return band_keep_c(st, v, t, n, lo, hi, kept, keep);
+}
 
 bool hgl_box_quad_ok(void)
 {
@@ -517,6 +577,15 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
     if (n > 0 && hgl_box_quad_ok())
         blinn_quad_avx2(st, tri, n > 4 ? 4 : n, q);
 }
+
+size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
+                     int b0, int b1, uint8_t *keep)
+{
+    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
+    if (hgl_box_quad_ok())
+        return band_keep_avx2(st, v, n, lo, hi, keep);
+    return band_keep_c(st, v, 0, n, lo, hi, 0, keep);
+}
 #else
 bool hgl_box_quad_ok(void)
 {
@@ -530,6 +599,12 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
     (void)tri;
     (void)n;
     q->decided = q->drawn = q->edges = q->finished = 0; /* (every lane to hgl_setup_box) */
+}
+
+size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
+                     int b0, int b1, uint8_t *keep)
+{
+    return band_keep_c(st, v, 0, n, (double)b0 - BAND_MARGIN, (double)b1 + BAND_MARGIN, 0, keep);
 }
 #endif
 

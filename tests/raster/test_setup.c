@@ -25,6 +25,7 @@
 #include <cmocka.h>
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -1024,6 +1025,102 @@ static void test_blinn_quad_matches(void **state)
     }
 }
 
+/* hgl_band_keep: each path keeps the same triangles, in order; none it
+ * leaves out has a box in the band (hgl_setup_box, the path that would draw
+ * it, finds none there or refuses it) or a vertex behind the eye; and it
+ * does leave out those whose window rows, in long double, are all more
+ * than three rows beyond the band with every w > 0. */
+static void test_band_keep(void **state)
+{
+    (void)state;
+    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    struct rt_rng rng = {0x5e7000c};
+    int ran[3] = {0}, left = 0, kept = 0, crossing = 0;
+    enum { MAXN = 61 };
+    for (int iter = 0; iter < 3000; iter++) {
+        struct hgl_raster_state st = make_state(0, 0, FW, FH);
+        if (iter % 4 == 1)
+            st = make_state(-FW, -20, 2 * FW, FH + 37);
+        const size_t n = 1 + (size_t)rt_int(&rng, 0, MAXN - 1);
+        struct hgl_rvertex v[3 * MAXN];
+        for (size_t t = 0; t < n; t++) {
+            const double cx = rt_range(&rng, -8, FW + 8), cy = rt_range(&rng, -8, FH + 8);
+            const double span = rt_range(&rng, 0.5, t % 3 ? 8 : 40);
+            const double w = pow(10.0, rt_range(&rng, -3, 3));
+            for (int i = 0; i < 3; i++)
+                quad_vertex(&rng, &st, cx, cy, span, rt_int(&rng, 0, 1) ? w : pow(10.0, rt_range(&rng, -3, 3)),
+                            &v[3 * t + i]);
+        }
+        int b0 = (int)rt_int(&rng, 0, FH - 1), b1 = b0 + 1 + (int)rt_int(&rng, 0, 30);
+        if (iter % 9 == 2)
+            b0 = INT_MIN; /* (the first band's and the last's open ends) */
+        if (iter % 9 == 4)
+            b1 = INT_MAX;
+        uint8_t first[MAXN];
+        size_t nfirst = 0;
+        bool have = false;
+        for (int im = 0; im < 3; im++) {
+            if (!hgl_kernels_force(impls[im]))
+                continue;
+            ran[im]++;
+            uint8_t keep[MAXN];
+            memset(keep, 0xee, sizeof keep);
+            const size_t nk = hgl_band_keep(&st, v, n, b0, b1, keep);
+            assert_true(nk <= n);
+            for (size_t k = 0; k < nk; k++)
+                assert_true(keep[k] < n && (k == 0 || keep[k] > keep[k - 1]));
+            if (!have) {
+                memcpy(first, keep, nk);
+                nfirst = nk;
+                have = true;
+            } else if (nk != nfirst || memcmp(keep, first, nk) != 0) {
+                fail_msg("%s, iteration %d: %zu kept, where %s keeps %zu (or others)", impls[im], iter,
+                         nk, impls[0], nfirst);
+            }
+        }
+        for (size_t t = 0, k = 0; t < n; t++) {
+            const bool is_kept = k < nfirst && first[k] == t;
+            k += is_kept;
+            const struct hgl_rvertex *tv = v + 3 * t;
+            bool front = true, finite = true, far_below = true, far_above = true;
+            for (int i = 0; i < 3; i++) {
+                ld f[3];
+                fold_ld(&st, tv[i].clip, f);
+                front = front && tv[i].clip[3] > 0.0f;
+                finite = finite && isfinite(tv[i].clip[1]) && isfinite(tv[i].clip[3]);
+                const ld y = f[1] / f[2];
+                far_below = far_below && y < (ld)b0 - 3;
+                far_above = far_above && y > (ld)b1 + 3;
+            }
+            if (is_kept) {
+                kept++;
+                if (front && finite && (far_below || far_above))
+                    fail_msg("iteration %d, triangle %zu: kept, its rows all beyond the band [%d, %d)",
+                             iter, t, b0, b1);
+                continue;
+            }
+            left++;
+            if (!front)
+                fail_msg("iteration %d, triangle %zu: left out with a vertex not in front", iter, t);
+            struct hgl_tri_setup ts;
+            if (hgl_setup_box(&st, &tv[0], &tv[1], &tv[2], &ts) && ts.box.y1 > b0 && ts.box.y0 < b1)
+                fail_msg("iteration %d, triangle %zu: left out, its box rows [%d, %d) meet the band [%d, %d)",
+                         iter, t, ts.box.y0, ts.box.y1, b0, b1);
+        }
+        for (size_t t = 0; t < nfirst; t++) { /* (kept ones whose box meets the band) */
+            struct hgl_tri_setup ts;
+            const struct hgl_rvertex *tv = v + 3 * first[t];
+            crossing += hgl_setup_box(&st, &tv[0], &tv[1], &tv[2], &ts) && ts.box.y1 > b0 && ts.box.y0 < b1;
+        }
+    }
+    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+        hgl_kernels_force("c");
+    print_message("band keep: %d kept (%d with a box in the band), %d left out; c %d sse2 %d avx2 %d\n",
+                  kept, crossing, left, ran[0], ran[1], ran[2]);
+    assert_int_equal(ran[0], 3000);
+    assert_true(left > 10000 && kept > 5000 && crossing > 2000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1039,6 +1136,7 @@ int main(void)
         cmocka_unit_test(test_blinn_point_at_infinity),
         cmocka_unit_test(test_degenerate_nonfinite),
         cmocka_unit_test(test_blinn_quad_matches),
+        cmocka_unit_test(test_band_keep),
     };
     return cmocka_run_group_tests_name("raster_setup", tests, NULL, NULL);
 }
