@@ -467,6 +467,8 @@ struct setup_group {
     bool quad;
     const struct hgl_framebuffer *ahead; /* (one thread: the group's rows asked for, here) */
     int band_y0, band_y1;                /* only triangles whose box meets these rows */
+    const uint8_t *keep;                 /* (fused, in bands: triangle t's vertices are
+                                            those of t0 + keep[t - t0]) */
     const struct hgl_rvertex *vs[4][4]; /* each triangle's tri_rverts */
     struct hgl_box_quad q;
 };
@@ -479,7 +481,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
 {
     const struct hgl_rvertex *one[4], *const *vs = one;
     if (!g->quad) {
-        tri_rverts(j, t, t0, v, one);
+        tri_rverts(j, g->keep ? t0 + g->keep[t - t0] : t, t0, v, one);
     } else {
         const int lane = (int)((t - t0) & 3u);
         if (lane == 0) {
@@ -491,7 +493,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                 /* (each pointer stored where it is read, one by one: a copy
                  * of several at once would wait for their stores to land) */
                 const struct hgl_rvertex *vk[4];
-                tri_rverts(j, t + k, t0, v, vk);
+                tri_rverts(j, g->keep ? t0 + g->keep[t + k - t0] : t + k, t0, v, vk);
                 for (int i = 0; i < 4; i++)
                     g->vs[k][i] = vk[i];
                 for (int i = 0; i < 3; i++)
@@ -749,16 +751,11 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
  * vertex is transformed whole: the clip coordinates of all, then the rest
  * of the kept ones' only, was slower, the arrays' lines read twice.) */
 static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, int b0, int b1,
-                        struct hgl_rvertex *out)
+                        struct hgl_rvertex *out, uint8_t *keep)
 {
     _Static_assert(SETUP_CHUNK <= 256, "hgl_band_keep numbers a chunk's triangles in a byte");
-    uint8_t keep[SETUP_CHUNK];
     transform_tris(j, t0, t1, out);
-    const size_t kept = hgl_band_keep(j->st, out, t1 - t0, b0, b1, keep);
-    for (size_t k = 0; k < kept; k++)
-        if (keep[k] != k)
-            memcpy(out + 3 * k, out + 3 * keep[k], 3 * sizeof *out);
-    return kept;
+    return hgl_band_keep(j->st, out, t1 - t0, b0, b1, keep);
 }
 
 /* The batch's triangles set up one after the other, each drawn at once:
@@ -773,7 +770,10 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     struct setup_group g = {.quad = hgl_box_quad_ok(), .ahead = &ctx->fb,
                             .band_y0 = INT_MIN, .band_y1 = INT_MAX};
     struct tally tl = {NULL, NULL};
+    uint8_t keep[SETUP_CHUNK];
     if (count > 1) {
+        if (j->fused)
+            g.keep = keep;
         g.band_y0 = j->band_y[index];
         g.band_y1 = j->band_y[index + 1];
         tl = thread_tally(ctx, index);
@@ -783,7 +783,7 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
         size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
         if (j->fused && count > 1) /* (in bands: the triangles that may meet the band) */
-            t1 = t0 + band_tris(j, t0, t1, g.band_y0, g.band_y1, made);
+            t1 = t0 + band_tris(j, t0, t1, g.band_y0, g.band_y1, made, keep);
         else if (j->fused)
             transform_tris(j, t0, t1, made);
         for (size_t t = t0; t < t1; t++)
