@@ -743,13 +743,15 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
     return n;
 }
 
-/* In bands, fused: the vertices of the triangles of t0 .. t1 - 1 (at most
- * SETUP_CHUNK) that may draw in rows b0 up to b1 (hgl_band_keep: the
- * others are drawn by the other bands' threads, and this one neither finds
- * their boxes nor sets them up), into out as transform_tris puts them,
- * packed: the k-th kept triangle's at out[3 k]; returns how many.  (Every
- * vertex is transformed whole: the clip coordinates of all, then the rest
- * of the kept ones' only, was slower, the arrays' lines read twice.) */
+/* In bands, fused: the triangles of t0 .. t1 - 1 (at most SETUP_CHUNK)
+ * transformed into out (transform_tris), and the numbers (from t0) of
+ * those that may draw in rows b0 up to b1 into keep, in order
+ * (hgl_band_keep: the others are drawn by the other bands' threads, and
+ * this one neither finds their boxes nor sets them up); returns how many.
+ * (Every vertex is transformed whole: the clip coordinates of all, then
+ * the rest of the kept ones' only, was slower, the arrays' lines read
+ * twice.  The kept ones are found through keep rather than copied to the
+ * front: 0.98.) */
 static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, int b0, int b1,
                         struct hgl_rvertex *out, uint8_t *keep)
 {
