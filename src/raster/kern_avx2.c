@@ -872,26 +872,42 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
     const __m256d qp = _mm256_add_pd(_mm256_set1_pd(f->Q[0] * px),
                                      _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->Q[1]), py), _mm256_set1_pd(b->Q2)));
     const __m256d nq = ftex_scale4(qp);
-    o[0] = ftex_to_float4(_mm256_mul_pd(sp, nq));
-    o[1] = ftex_to_float4(_mm256_mul_pd(tp, nq));
-    o[2] = ftex_to_float4(_mm256_mul_pd(qp, nq));
+    __m256d d[15];
+    d[0] = _mm256_mul_pd(sp, nq);
+    d[1] = _mm256_mul_pd(tp, nq);
+    d[2] = _mm256_mul_pd(qp, nq);
     const double planes[6] = {f->S[0], f->S[1], f->T[0], f->T[1], f->Q[0], f->Q[1]};
     for (int k = 0; k < 6; k++)
-        o[3 + k] = ftex_to_float4(_mm256_mul_pd(_mm256_set1_pd(planes[k]), nq));
-    if (!f->smooth) {
-        for (int k = 9; k < 15; k++)
-            o[k] = _mm_setzero_ps();
-        return;
+        d[3 + k] = _mm256_mul_pd(_mm256_set1_pd(planes[k]), nq);
+    int nd = 9;
+    if (f->smooth) {
+        __m256d E[3];
+        for (int k = 0; k < 3; k++)
+            E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
+                                 _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
+        const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
+        for (int k = 0; k < 3; k++) {
+            d[9 + k] = _mm256_mul_pd(E[k], ne);
+            d[12 + k] = _mm256_mul_pd(_mm256_set1_pd(f->a[k]), ne);
+        }
+        nd = 15;
     }
-    __m256d E[3];
-    for (int k = 0; k < 3; k++)
-        E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
-                             _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
-    const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
-    for (int k = 0; k < 3; k++) {
-        o[9 + k] = ftex_to_float4(_mm256_mul_pd(E[k], ne));
-        o[12 + k] = ftex_to_float4(_mm256_mul_pd(_mm256_set1_pd(f->a[k]), ne));
+    /* (the conversions as ftex_to_float4's only if a value is beyond the
+     * float range, which is rare: elsewhere the conversion rounds as it
+     * does) */
+    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    __m256d big = _mm256_setzero_pd();
+    for (int k = 0; k < nd; k++)
+        big = _mm256_or_pd(big, _mm256_cmp_pd(_mm256_and_pd(d[k], abs), _mm256_set1_pd(FLT_MAX), _CMP_GT_OQ));
+    if (_mm256_movemask_pd(big)) {
+        for (int k = 0; k < nd; k++)
+            o[k] = ftex_to_float4(d[k]);
+    } else {
+        for (int k = 0; k < nd; k++)
+            o[k] = _mm256_cvtpd_ps(d[k]);
     }
+    for (int k = nd; k < 15; k++)
+        o[k] = _mm_setzero_ps();
 }
 
 /* --- pixels held back (hgl_ftex_queue), textured eight at a time */
