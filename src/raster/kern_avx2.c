@@ -658,8 +658,8 @@ AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
     const double E1 = f->a[1] * pxs + f->r[1], E2 = f->a[2] * pxs + f->r[2];
     const __m128d hi = _mm256_extractf128_pd(p, 1);
     const double qp = _mm_cvtsd_f64(hi), E0 = _mm_cvtsd_f64(_mm_unpackhi_pd(hi, hi));
-    const double nq = hgl_ftex_scale(qp);
-    const double ne = f->smooth ? hgl_ftex_scale(E0 + E1 + E2) : 1.0;
+    const double nq = hgl_ftex_scale(f->affine ? f->qa : qp);
+    const double ne = f->smooth ? hgl_ftex_scale(f->affine ? f->ea : E0 + E1 + E2) : 1.0;
     const __m256d vq = _mm256_set1_pd(nq), ve = _mm256_set1_pd(ne);
     float v[16];
     /* sp, tp, qp, S0; S1, T0, T1, Q0; Q1, e0, e1, e2; a0, a1, a2 */
@@ -871,7 +871,7 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
                                      _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2)));
     const __m256d qp = _mm256_add_pd(_mm256_set1_pd(f->Q[0] * px),
                                      _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->Q[1]), py), _mm256_set1_pd(b->Q2)));
-    const __m256d nq = ftex_scale4(qp);
+    const __m256d nq = f->affine ? _mm256_set1_pd(hgl_ftex_scale(f->qa)) : ftex_scale4(qp);
     __m256d d[15];
     d[0] = _mm256_mul_pd(sp, nq);
     d[1] = _mm256_mul_pd(tp, nq);
@@ -885,7 +885,8 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
         for (int k = 0; k < 3; k++)
             E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
                                  _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
-        const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
+        const __m256d ne = f->affine ? _mm256_set1_pd(hgl_ftex_scale(f->ea))
+                                     : ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
         for (int k = 0; k < 3; k++) {
             d[9 + k] = _mm256_mul_pd(E[k], ne);
             d[12 + k] = _mm256_mul_pd(_mm256_set1_pd(f->a[k]), ne);
@@ -1123,6 +1124,78 @@ AVX2 static inline void ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, _
     _mm256_storeu_si256((__m256i *)(void *)q->at, _mm256_loadu_si256((const __m256i *)(const void *)(q->at + 8)));
 }
 
+/* ftex_box_rows4 of an affine triangle (f->affine): the constant values
+ * (the planes' steps over q, the edges' over their sum, the level of
+ * detail) into c once, as hgl_ftex_setup makes them, and of each row's
+ * only those that vary and are read, sp, tp and (smooth) e[1], e[2], rows
+ * 0 .. 7 a lane each in o[0 .. 3]. */
+AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
+                                             double px, struct hgl_ftex_chunk *c, __m256 o[4])
+{
+    /* 1/q and 1 over the edges' sum (hgl_ftex_scale), then the constants
+     * S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
+    const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
+    const __m256d vq = _mm256_permute4x64_pd(sc, 0), ve = _mm256_permute4x64_pd(sc, 0x55);
+    float k8[12];
+    _mm_storeu_ps(k8, ftex_to_float4(_mm256_mul_pd(_mm256_loadu_pd(f->S), vq)));
+    _mm_storeu_ps(k8 + 4, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->T[0], f->T[1], f->Q[0], f->Q[1]), vq)));
+    _mm_storeu_ps(k8 + 8, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
+    c->S0 = k8[0];
+    c->S1 = k8[1];
+    c->T0 = k8[4];
+    c->T1 = k8[5];
+    c->Q0 = k8[6];
+    c->Q1 = k8[7];
+    c->qp = 0.0f; /* (not read when affine) */
+    c->e[0] = 0.0f;
+    for (int k = 0; k < 3; k++)
+        c->a[k] = f->smooth ? k8[8 + k] : 0.0f;
+    /* hgl_ftex_setup_sampler's level of detail (its operations in a vector:
+     * the scalar log2's test of the mantissa would be a branch, which the
+     * triangles' random derivatives mispredict) */
+    const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
+    const __m256 ux = _mm256_mul_ps(_mm256_set1_ps(c->S0), W), uy = _mm256_mul_ps(_mm256_set1_ps(c->S1), W);
+    const __m256 vx = _mm256_mul_ps(_mm256_set1_ps(c->T0), H), vy = _mm256_mul_ps(_mm256_set1_ps(c->T1), H);
+    const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+    const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+    __m256 lam = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+    lam = _mm256_max_ps(lam, _mm256_set1_ps(c->lmin));
+    lam = _mm256_min_ps(lam, _mm256_set1_ps(c->lmax));
+    c->lam = _mm256_cvtss_f32(lam);
+    const int n = f->smooth ? 4 : 2, groups = b->h > 4 ? 2 : 1;
+    __m256d d[2][4];
+    for (int g = 0; g < groups; g++) {
+        const __m256d py =
+            _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + 4 * g)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
+        d[g][0] = _mm256_mul_pd(_mm256_add_pd(_mm256_set1_pd(f->S[0] * px),
+                                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->S[1]), py), _mm256_set1_pd(b->S2))),
+                                vq);
+        d[g][1] = _mm256_mul_pd(_mm256_add_pd(_mm256_set1_pd(f->T[0] * px),
+                                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2))),
+                                vq);
+        for (int k = 1; k < 3 && f->smooth; k++)
+            d[g][1 + k] = _mm256_mul_pd(
+                _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
+                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k]))),
+                ve);
+    }
+    /* (as ftex_box_rows4: ftex_to_float4's clamps only for a value beyond
+     * the float range) */
+    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    __m256d big = _mm256_setzero_pd();
+    for (int g = 0; g < groups; g++)
+        for (int k = 0; k < n; k++)
+            big = _mm256_or_pd(big, _mm256_cmp_pd(_mm256_and_pd(d[g][k], abs), _mm256_set1_pd(FLT_MAX), _CMP_GT_OQ));
+    const bool clamp = _mm256_movemask_pd(big) != 0;
+    for (int k = 0; k < n; k++) {
+        const __m128 lo = clamp ? ftex_to_float4(d[0][k]) : _mm256_cvtpd_ps(d[0][k]);
+        const __m128 hi = groups > 1 ? (clamp ? ftex_to_float4(d[1][k]) : _mm256_cvtpd_ps(d[1][k])) : lo;
+        o[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
+    }
+    for (int k = n; k < 4; k++)
+        o[k] = _mm256_setzero_ps();
+}
+
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
  * lane its row's values (no row's vector left mostly empty, as rows of a
@@ -1167,23 +1240,25 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
     struct hgl_ftex_chunk c;
     c.off = b->x0 - base;
     hgl_ftex_setup_fields(f, &c);
-    __m128 lo[15], hi[15];
-    ftex_box_rows4(f, b, base + 0.5, 0, lo);
-    if (b->h > 4)
-        ftex_box_rows4(f, b, base + 0.5, 4, hi);
-    __m256 rv[15];
-    for (int k = 0; k < 15; k++)
-        rv[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo[k]), b->h > 4 ? hi[k] : lo[k], 1);
-    __m256 lam = _mm256_setzero_ps();
-    if (c.affine) { /* hgl_ftex_setup_sampler's level of detail, a row a lane */
-        const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h);
-        const __m256 ux = _mm256_mul_ps(rv[3], W), uy = _mm256_mul_ps(rv[4], W);
-        const __m256 vx = _mm256_mul_ps(rv[5], H), vy = _mm256_mul_ps(rv[6], H);
-        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
-        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
-        lam = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
-        lam = _mm256_max_ps(lam, _mm256_set1_ps(c.lmin));
-        lam = _mm256_min_ps(lam, _mm256_set1_ps(c.lmax));
+    __m256 rv[15], lam = _mm256_setzero_ps();
+    struct ftex_lanes va; /* (affine: the values the same in every row) */
+    if (c.affine) {
+        /* the constants once, and the rows' sp, tp, e[1], e[2] in rv[0 .. 3] */
+        ftex_box_affine_rows(f, b, base + 0.5, &c, rv);
+        const __m256 zero = _mm256_setzero_ps();
+        va = (struct ftex_lanes){.qp = zero, .S0 = _mm256_set1_ps(c.S0), .S1 = _mm256_set1_ps(c.S1),
+                                 .T0 = _mm256_set1_ps(c.T0), .T1 = _mm256_set1_ps(c.T1),
+                                 .Q0 = _mm256_set1_ps(c.Q0), .Q1 = _mm256_set1_ps(c.Q1),
+                                 .lam = _mm256_set1_ps(c.lam), .e = {zero, zero, zero},
+                                 .a = {_mm256_set1_ps(c.a[0]), _mm256_set1_ps(c.a[1]), _mm256_set1_ps(c.a[2])}};
+    } else {
+        c.lam = 0.0f; /* (not read: each pixel's is found) */
+        __m128 lo[15], hi[15];
+        ftex_box_rows4(f, b, base + 0.5, 0, lo);
+        if (b->h > 4)
+            ftex_box_rows4(f, b, base + 0.5, 4, hi);
+        for (int k = 0; k < 15; k++)
+            rv[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo[k]), b->h > 4 ? hi[k] : lo[k], 1);
     }
     if (q)
         ftex_queue_for(q, f, color, stride);
@@ -1193,11 +1268,19 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
         const __m256i row = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pr + i)));
         const __m256i col = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pc + i)));
         struct ftex_lanes v;
-        __m256 *vv[15] = {&v.sp, &v.tp, &v.qp, &v.S0, &v.S1, &v.T0, &v.T1, &v.Q0, &v.Q1,
-                          &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
-        for (int k = 0; k < 15; k++)
-            *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
-        v.lam = _mm256_permutevar8x32_ps(lam, row);
+        if (c.affine) {
+            v = va;
+            v.sp = _mm256_permutevar8x32_ps(rv[0], row);
+            v.tp = _mm256_permutevar8x32_ps(rv[1], row);
+            v.e[1] = _mm256_permutevar8x32_ps(rv[2], row);
+            v.e[2] = _mm256_permutevar8x32_ps(rv[3], row);
+        } else {
+            __m256 *vv[15] = {&v.sp, &v.tp, &v.qp, &v.S0, &v.S1, &v.T0, &v.T1, &v.Q0, &v.Q1,
+                              &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
+            for (int k = 0; k < 15; k++)
+                *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
+            v.lam = lam;
+        }
         const __m256 fi = _mm256_cvtepi32_ps(_mm256_add_epi32(col, _mm256_set1_epi32(c.off)));
         if (q) { /* the coordinates, the level of detail and the color, held */
             __m256 ss, tt, l, cf[4];
@@ -1223,18 +1306,18 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
             ftex_vector(f, &c, &v, fi, (1 << cnt) - 1, cv, false, (uint8_t *)out, &px);
         if (done == FTEX_EACH) {
             /* pixel by pixel, each with its row's chunk */
-            float rows[16][8];
-            for (int k = 0; k < 15; k++)
+            const int nr = c.affine ? 4 : 15;
+            float rows[15][8];
+            for (int k = 0; k < nr; k++)
                 _mm256_storeu_ps(rows[k], rv[k]);
-            _mm256_storeu_ps(rows[15], lam);
             for (int k = 0; k < cnt; k++) {
                 const int j = pr[i + k];
                 struct hgl_ftex_chunk rc = c;
-                float *const fld[16] = {&rc.sp, &rc.tp, &rc.qp, &rc.S0, &rc.S1, &rc.T0, &rc.T1, &rc.Q0,
-                                        &rc.Q1, &rc.e[0], &rc.e[1], &rc.e[2], &rc.a[0], &rc.a[1], &rc.a[2],
-                                        &rc.lam};
-                for (int m = 0; m < 16; m++)
-                    *fld[m] = rows[m][j];
+                float *const fld[15] = {&rc.sp, &rc.tp, &rc.qp, &rc.S0, &rc.S1, &rc.T0, &rc.T1, &rc.Q0,
+                                        &rc.Q1, &rc.e[0], &rc.e[1], &rc.e[2], &rc.a[0], &rc.a[1], &rc.a[2]};
+                float *const afld[4] = {&rc.sp, &rc.tp, &rc.e[1], &rc.e[2]};
+                for (int m = 0; m < nr; m++)
+                    *(c.affine ? afld : fld)[m] = rows[m][j];
                 hgl_ftex_pixel(f, &rc, pc[i + k], (uint8_t *)&out[k]);
             }
         } else if (done == FTEX_PX) {

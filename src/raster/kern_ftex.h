@@ -21,10 +21,12 @@
  * No divide where w is constant: when the three vertices have the same w
  * and the same q (hgl_ftex_args.affine), the sum of the edge functions is
  * det / w everywhere, so q interpolates to a constant and s/q, t/q and the
- * barycentrics are affine in screen space.  Then the planes and edges are
- * scaled by 1/q and by 1 over the edges' sum at the group's first pixel
- * (as above), each pixel takes them as they are (no division), and the
- * level of detail, constant, is found once per chunk.
+ * barycentrics are affine in screen space.  Then the planes and edges,
+ * still evaluated at the group's first pixel, are scaled by 1/q and by 1
+ * over the edges' sum taken once for the triangle (hgl_ftex_args.qa and
+ * ea: at the window's origin; elsewhere they differ from these by their
+ * roundings alone), each pixel takes them as they are (no division), and
+ * the level of detail, constant, is the same in every chunk.
  * The error this leaves against the exact path is measured by
  * tests/accuracy and the benchmark.
  */
@@ -157,7 +159,7 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
     c->off = x0 - base;
     const double px = base + 0.5;
     const double sp = f->S[0] * px + f->rs, tp = f->T[0] * px + f->rt, qp = f->Q[0] * px + f->rq;
-    const double nq = hgl_ftex_scale(qp);
+    const double nq = hgl_ftex_scale(f->affine ? f->qa : qp);
     c->sp = hgl_to_float(sp * nq);
     c->tp = hgl_to_float(tp * nq);
     c->qp = hgl_to_float(qp * nq);
@@ -170,7 +172,7 @@ static inline void hgl_ftex_setup(const struct hgl_ftex_args *f, int x0, struct 
     double E[3];
     for (int k = 0; k < 3; k++)
         E[k] = f->a[k] * px + f->r[k];
-    const double ne = f->smooth ? hgl_ftex_scale(E[0] + E[1] + E[2]) : 1.0;
+    const double ne = f->smooth ? hgl_ftex_scale(f->affine ? f->ea : E[0] + E[1] + E[2]) : 1.0;
     for (int k = 0; k < 3; k++) {
         c->e[k] = f->smooth ? hgl_to_float(E[k] * ne) : 0.0f;
         c->a[k] = f->smooth ? hgl_to_float(f->a[k] * ne) : 0.0f;

@@ -87,6 +87,9 @@ struct hgl_ftex_args {
     bool smooth;              /* c0 + l1 d1 + l2 d2, else c0 */
     bool replace;             /* REPLACE, else MODULATE */
     bool affine;              /* w and q equal at the three vertices (kern_ftex.h) */
+    double qa, ea;            /* affine: q and the edges' sum, constant over the
+                                 triangle (Q and the edges' sum at the window's
+                                 origin), which every chunk is scaled by */
     float c0[4], d1[4], d2[4];
 };
 

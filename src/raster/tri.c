@@ -320,6 +320,8 @@ static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl
     fa->smooth = smooth;
     fa->replace = st->texenv == HGL_ENV_REPLACE;
     fa->affine = p->tex_affine;
+    fa->qa = p->Q[2];
+    fa->ea = (p->tri.e[0][2] + p->tri.e[1][2]) + p->tri.e[2][2];
     for (int k = 0; k < 3; k++)
         fa->a[k] = p->tri.e[k][0];
     for (int k = 0; k < 4; k++) {

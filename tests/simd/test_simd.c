@@ -307,6 +307,8 @@ static void ftex_random_args(struct hgl_ftex_args *a, const struct hgl_sampler *
     a->smooth = next() % 2;
     a->replace = next() % 3 == 0;
     a->affine = next() % 3 == 0; /* (its formulas on any planes) */
+    a->qa = next() % 30 ? (0.5 + urand()) * 100 * sc : val(sc);
+    a->ea = next() % 30 ? (urand() * 2 - 1) * 400 : val(400);
     for (int k = 0; k < 4; k++) {
         a->c0[k] = (float)(urand() * 1.2 - 0.1);
         a->d1[k] = (float)(urand() * 2 - 1);
@@ -525,8 +527,11 @@ static void test_c_ftex_formula(void **state)
             a.a[e] = (urand() * 2 - 1) * 0.001;
             a.r[e] = 0.2 + urand();
         }
-        if (affine)
+        if (affine) {
             a.a[2] = -a.a[0] - a.a[1]; /* (to a rounding: the check takes the sum as it is) */
+            a.qa = a.rq; /* (q and the edges' sum at x = 0) */
+            a.ea = a.r[0] + a.r[1] + a.r[2];
+        }
         for (int k = 0; k < 4; k++) {
             a.c0[k] = (float)urand();
             a.d1[k] = (float)(urand() - a.c0[k]);
