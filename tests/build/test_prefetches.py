@@ -6,11 +6,13 @@ effects, and its calls that were not inlined early are deleted: for a
 while the library held no prefetch instruction at all, and nothing but a
 benchmark could tell.  This reads the library's code (objdump) and checks
 that each function that asks the cache ahead holds prefetch instructions:
-the tiny stage and the pixel loop (hgl_raster_planned, raster_body), the
-gather of glDrawElements' elements (gather_job), the set-up's request
-for indexed vertices (prepare), and the threads' requests for the set-ups
-they draw and, as PREFETCHW, for the slots they write (raster_job,
-setup_chunk).  Elsewhere (another CPU, no objdump) it is skipped.
+the pixel loop (raster_body), the gather of glDrawElements' elements
+(gather_job), the set-up's requests for indexed vertices and for the rows
+of a group's small boxes (prepare), and the threads' requests for the
+set-ups they draw and, as PREFETCHW, for the slots they write (raster_job,
+setup_chunk).  (The tiny stage asks for none of its own: its rows are
+asked for with its group's.)  Elsewhere (another CPU, no objdump) it is
+skipped.
 Usage: test_prefetches.py LIBHGL.so
 """
 import platform
@@ -19,11 +21,10 @@ import shutil
 import subprocess
 import sys
 
-# Each site, by the functions it may end up in (unoptimized, raster_tiny is
-# not inlined into hgl_raster_planned, nor setup_chunk into raster_job), and
-# the instructions that it asks with.
+# Each site, by the functions it may end up in (unoptimized, setup_chunk is
+# not inlined into raster_job), and the instructions that it asks with.
 ANY, WRITE = r"\bprefetch", r"\bprefetchw\b"
-WANTED = [(("hgl_raster_planned", "raster_tiny"), ANY), (("raster_body",), ANY),
+WANTED = [(("raster_body",), ANY),
           (("gather_job",), ANY), (("prepare",), ANY), (("raster_job",), ANY),
           (("raster_job", "setup_chunk"), WRITE)]
 
