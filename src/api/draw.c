@@ -447,25 +447,10 @@ static inline bool rows_meet(int y0, int y1, int b0, int b1)
     return y1 > b0 && y0 < b1;
 }
 
-/* The rows of the small boxes of a group's drawn lanes after the first
- * (which is drawn at once) that meet rows y0 up to y1, in the color buffer
- * and the depth buffer (depth): they are drawn one after the other, each
- * after the one before is done.  (Not the others: another thread draws
- * them, and asking for its lines to write them would take them from it.) */
-HGL_PREFETCHES void prefetch_boxes(const struct hgl_framebuffer *fb, const struct hgl_box_quad *q,
-                                   bool depth, int y0, int y1)
-{
-    for (int k = 1; k < 4; k++)
-        if ((q->drawn >> k & 1u) && rows_meet(q->y0[k], q->y1[k], y0, y1))
-            hgl_prefetch_small_rows(fb, (struct hgl_rect){q->x0[k], q->y0[k], q->x1[k], q->y1[k]},
-                                    depth);
-}
-
 /* A chunk's triangles in groups of four from its first (quad: with the
  * boxes of a group found at once, hgl_blinn_quad). */
 struct setup_group {
     bool quad;
-    const struct hgl_framebuffer *ahead; /* (one thread: the group's rows asked for, here) */
     int band_y0, band_y1;                /* only triangles whose box meets these rows */
     const uint8_t *keep;                 /* (fused, in bands: triangle t's vertices are
                                             those of t0 + keep[t - t0]) */
@@ -500,8 +485,6 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                     tri[k][i] = vk[i];
             }
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
-            if (g->ahead)
-                prefetch_boxes(g->ahead, &g->q, j->st->depth_test, g->band_y0, g->band_y1);
         }
         vs = g->vs[lane];
         if ((g->q.decided >> lane & 1u) && (g->q.drawn >> lane & 1u) &&
@@ -769,8 +752,7 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     struct hgl_context *ctx = j->ctx;
     struct hgl_prepared p;
     struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
-    struct setup_group g = {.quad = hgl_box_quad_ok(), .ahead = &ctx->fb,
-                            .band_y0 = INT_MIN, .band_y1 = INT_MAX};
+    struct setup_group g = {.quad = hgl_box_quad_ok(), .band_y0 = INT_MIN, .band_y1 = INT_MAX};
     struct tally tl = {NULL, NULL};
     uint8_t keep[SETUP_CHUNK];
     if (count > 1) {

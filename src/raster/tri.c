@@ -917,12 +917,11 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     /* textured: the coverage and depth of the box, then the texture stage
      * over the pixels that passed (kernels.h, hgl_ftex_box: the values the
      * pixel loop's chunks would give them).  (The rows' lines are not asked
-     * for here: drawn one after another, a group's boxes have theirs asked
-     * for with the group's (draw.c, prefetch_boxes), and asking again here,
-     * for those and the rest, was slower: small_tris 1.01 at one thread,
-     * 1.03 at two in bands, 1.01 in tiles.  Untextured, a mesh's next
-     * triangle mostly finds them in the cache: the bunny was 2.4% slower
-     * with it.) */
+     * for ahead, here or when a group's boxes are found: on this machine
+     * each request was no faster than none, and in some pairings 1 to 3%
+     * slower (small_tris).  Untextured,
+     * a mesh's next triangle mostly finds them in the cache: the bunny was
+     * 2.4% slower with them.) */
     if (!pl->k->tiny(&b, dp, fb->depth, NULL, NULL, stride, pass))
         return false;
     struct hgl_ftex_args fa;

@@ -7,11 +7,10 @@ while the library held no prefetch instruction at all, and nothing but a
 benchmark could tell.  This reads the library's code (objdump) and checks
 that each function that asks the cache ahead holds prefetch instructions:
 the pixel loop (raster_body), the gather of glDrawElements' elements
-(gather_job), the set-up's requests for indexed vertices and for the rows
-of a group's small boxes (prepare), and the threads' requests for the
-set-ups they draw and, as PREFETCHW, for the slots they write (raster_job,
-setup_chunk).  (The tiny stage asks for none of its own: its rows are
-asked for with its group's.)  Elsewhere (another CPU, no objdump) it is
+(gather_job), the set-up's request for indexed vertices (prepare), and
+the threads' requests for the set-ups they draw and, as PREFETCHW, for the
+slots they write (raster_job, setup_chunk).  (A small box's rows are not
+asked for: that was slower.)  Elsewhere (another CPU, no objdump) it is
 skipped.
 Usage: test_prefetches.py LIBHGL.so
 """
