@@ -643,6 +643,26 @@ AVX2 static inline __m128 ftex_to_float4(__m256d d)
     return _mm256_cvtpd_ps(d);
 }
 
+/* A chunk's float values from v: sp, tp, qp, S0, S1, T0, T1, Q0, Q1, then
+ * (smooth, else 0) e[0 .. 2] and a[0 .. 2]. */
+AVX2 static inline void ftex_chunk_values(const struct hgl_ftex_args *f, const float v[15],
+                                          struct hgl_ftex_chunk *c)
+{
+    c->sp = v[0];
+    c->tp = v[1];
+    c->qp = v[2];
+    c->S0 = v[3];
+    c->S1 = v[4];
+    c->T0 = v[5];
+    c->T1 = v[6];
+    c->Q0 = v[7];
+    c->Q1 = v[8];
+    for (int k = 0; k < 3; k++) {
+        c->e[k] = f->smooth ? v[9 + k] : 0.0f;
+        c->a[k] = f->smooth ? v[12 + k] : 0.0f;
+    }
+}
+
 /* hgl_ftex_setup: the same double operations, four at a time, and the
  * same conversions. */
 AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
@@ -668,19 +688,7 @@ AVX2 static inline void ftex_setup_avx2(const struct hgl_ftex_args *f, int x0,
     _mm_storeu_ps(v + 8, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[1], E0, E1, E2),
                                                       _mm256_setr_pd(nq, ne, ne, ne))));
     _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
-    c->sp = v[0];
-    c->tp = v[1];
-    c->qp = v[2];
-    c->S0 = v[3];
-    c->S1 = v[4];
-    c->T0 = v[5];
-    c->T1 = v[6];
-    c->Q0 = v[7];
-    c->Q1 = v[8];
-    for (int k = 0; k < 3; k++) {
-        c->e[k] = f->smooth ? v[9 + k] : 0.0f;
-        c->a[k] = f->smooth ? v[12 + k] : 0.0f;
-    }
+    ftex_chunk_values(f, v, c);
     hgl_ftex_setup_sampler(f, c);
 }
 
@@ -691,6 +699,16 @@ enum ftex_done {
     FTEX_EACH, /* nothing: the active lanes sample different levels (see
                 * hgl_ftex_agree), and are to be done pixel by pixel */
 };
+
+/* hgl_ftex_lambda, lane by lane. */
+AVX2 static inline __m256 ftex_lambda_avx2(const struct hgl_ftex_chunk *c, __m256 ux, __m256 uy, __m256 vx,
+                                          __m256 vy)
+{
+    const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
+    const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
+    const __m256 l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
+    return _mm256_min_ps(_mm256_max_ps(l, _mm256_set1_ps(c->lmin)), _mm256_set1_ps(c->lmax));
+}
 
 /* hgl_ftex_coords at steps fi: s/q, t/q and the clamped level of detail. */
 AVX2 __attribute__((always_inline)) static inline void
@@ -711,11 +729,7 @@ ftex_coords_avx2(const struct hgl_ftex_chunk *c, const struct ftex_lanes *v, __m
         const __m256 uy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->S1, _mm256_mul_ps(ss, v->Q1)), iq), W);
         const __m256 vx = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->T0, _mm256_mul_ps(tt, v->Q0)), iq), H);
         const __m256 vy = _mm256_mul_ps(_mm256_mul_ps(_mm256_sub_ps(v->T1, _mm256_mul_ps(tt, v->Q1)), iq), H);
-        const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
-        const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
-        l = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
-        l = _mm256_max_ps(l, _mm256_set1_ps(c->lmin));
-        l = _mm256_min_ps(l, _mm256_set1_ps(c->lmax));
+        l = ftex_lambda_avx2(c, ux, uy, vx, vy);
     }
     *s = ss;
     *t = tt;
@@ -1136,32 +1150,21 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
      * S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
     const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
     const __m256d vq = _mm256_permute4x64_pd(sc, 0), ve = _mm256_permute4x64_pd(sc, 0x55);
-    float k8[12];
-    _mm_storeu_ps(k8, ftex_to_float4(_mm256_mul_pd(_mm256_loadu_pd(f->S), vq)));
-    _mm_storeu_ps(k8 + 4, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->T[0], f->T[1], f->Q[0], f->Q[1]), vq)));
-    _mm_storeu_ps(k8 + 8, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
-    c->S0 = k8[0];
-    c->S1 = k8[1];
-    c->T0 = k8[4];
-    c->T1 = k8[5];
-    c->Q0 = k8[6];
-    c->Q1 = k8[7];
-    c->qp = 0.0f; /* (not read when affine) */
-    c->e[0] = 0.0f;
-    for (int k = 0; k < 3; k++)
-        c->a[k] = f->smooth ? k8[8 + k] : 0.0f;
+    /* (in ftex_chunk_values' order; sp, tp, qp and the edges 0: not read
+     * from c when affine, the rows have them) */
+    float v[16] = {0.0f};
+    _mm_storeu_ps(v + 3, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->S[1], f->T[0], f->T[1]), vq)));
+    _mm_storeu_ps(v + 7, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[0], f->Q[1], 0.0, 0.0), vq)));
+    _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
+    ftex_chunk_values(f, v, c);
     /* hgl_ftex_setup_sampler's level of detail (its operations in a vector:
      * the scalar log2's test of the mantissa would be a branch, which the
      * triangles' random derivatives mispredict) */
     const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
-    const __m256 ux = _mm256_mul_ps(_mm256_set1_ps(c->S0), W), uy = _mm256_mul_ps(_mm256_set1_ps(c->S1), W);
-    const __m256 vx = _mm256_mul_ps(_mm256_set1_ps(c->T0), H), vy = _mm256_mul_ps(_mm256_set1_ps(c->T1), H);
-    const __m256 A = _mm256_add_ps(_mm256_mul_ps(ux, ux), _mm256_mul_ps(vx, vx));
-    const __m256 B = _mm256_add_ps(_mm256_mul_ps(uy, uy), _mm256_mul_ps(vy, vy));
-    __m256 lam = _mm256_mul_ps(_mm256_set1_ps(0.5f), ftex_log2_avx2(_mm256_max_ps(A, B)));
-    lam = _mm256_max_ps(lam, _mm256_set1_ps(c->lmin));
-    lam = _mm256_min_ps(lam, _mm256_set1_ps(c->lmax));
-    c->lam = _mm256_cvtss_f32(lam);
+    c->lam = _mm256_cvtss_f32(ftex_lambda_avx2(c, _mm256_mul_ps(_mm256_set1_ps(c->S0), W),
+                                               _mm256_mul_ps(_mm256_set1_ps(c->S1), W),
+                                               _mm256_mul_ps(_mm256_set1_ps(c->T0), H),
+                                               _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
     const int n = f->smooth ? 4 : 2, groups = b->h > 4 ? 2 : 1;
     __m256d d[2][4];
     for (int g = 0; g < groups; g++) {
