@@ -643,6 +643,24 @@ AVX2 static inline __m128 ftex_to_float4(__m256d d)
     return _mm256_cvtpd_ps(d);
 }
 
+/* o[k] = ftex_to_float4(d[k]) for k < n: by the conversion itself unless a
+ * value is beyond the float range (rare), where it rounds as
+ * ftex_to_float4 does. */
+AVX2 static inline void ftex_to_float4_n(const __m256d *d, int n, __m128 *o)
+{
+    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
+    __m256d big = _mm256_setzero_pd();
+    for (int k = 0; k < n; k++)
+        big = _mm256_or_pd(big, _mm256_cmp_pd(_mm256_and_pd(d[k], abs), _mm256_set1_pd(FLT_MAX), _CMP_GT_OQ));
+    if (_mm256_movemask_pd(big)) {
+        for (int k = 0; k < n; k++)
+            o[k] = ftex_to_float4(d[k]);
+    } else {
+        for (int k = 0; k < n; k++)
+            o[k] = _mm256_cvtpd_ps(d[k]);
+    }
+}
+
 /* A chunk's float values from v: sp, tp, qp, S0, S1, T0, T1, Q0, Q1, then
  * (smooth, else 0) e[0 .. 2] and a[0 .. 2]. */
 AVX2 static inline void ftex_chunk_values(const struct hgl_ftex_args *f, const float v[15],
@@ -870,7 +888,8 @@ AVX2 static inline __m256d ftex_scale4(__m256d v)
     return _mm256_blendv_pd(one, inv, ok);
 }
 
-/* hgl_ftex_setup's values for rows j0 .. j0 + 3 of box b, whose chunks
+/* hgl_ftex_setup's values for rows j0 .. j0 + 3 of box b (a triangle not
+ * affine: see ftex_box_affine_rows for the others), whose chunks
  * start at the group's first pixel px (see struct ftex_lanes): o[0 .. 8] sp,
  * tp, qp, S0, S1, T0, T1, Q0, Q1, o[9 .. 11] e, o[12 .. 14] a, a row a lane,
  * from the same double operations as hgl_ftex_setup with the row's values
@@ -885,7 +904,7 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
                                      _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2)));
     const __m256d qp = _mm256_add_pd(_mm256_set1_pd(f->Q[0] * px),
                                      _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->Q[1]), py), _mm256_set1_pd(b->Q2)));
-    const __m256d nq = f->affine ? _mm256_set1_pd(hgl_ftex_scale(f->qa)) : ftex_scale4(qp);
+    const __m256d nq = ftex_scale4(qp);
     __m256d d[15];
     d[0] = _mm256_mul_pd(sp, nq);
     d[1] = _mm256_mul_pd(tp, nq);
@@ -899,28 +918,14 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
         for (int k = 0; k < 3; k++)
             E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
                                  _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
-        const __m256d ne = f->affine ? _mm256_set1_pd(hgl_ftex_scale(f->ea))
-                                     : ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
+        const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
         for (int k = 0; k < 3; k++) {
             d[9 + k] = _mm256_mul_pd(E[k], ne);
             d[12 + k] = _mm256_mul_pd(_mm256_set1_pd(f->a[k]), ne);
         }
         nd = 15;
     }
-    /* (the conversions as ftex_to_float4's only if a value is beyond the
-     * float range, which is rare: elsewhere the conversion rounds as it
-     * does) */
-    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
-    __m256d big = _mm256_setzero_pd();
-    for (int k = 0; k < nd; k++)
-        big = _mm256_or_pd(big, _mm256_cmp_pd(_mm256_and_pd(d[k], abs), _mm256_set1_pd(FLT_MAX), _CMP_GT_OQ));
-    if (_mm256_movemask_pd(big)) {
-        for (int k = 0; k < nd; k++)
-            o[k] = ftex_to_float4(d[k]);
-    } else {
-        for (int k = 0; k < nd; k++)
-            o[k] = _mm256_cvtpd_ps(d[k]);
-    }
+    ftex_to_float4_n(d, nd, o);
     for (int k = nd; k < 15; k++)
         o[k] = _mm_setzero_ps();
 }
@@ -1167,6 +1172,7 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
                                                _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
     const int n = f->smooth ? 4 : 2, groups = b->h > 4 ? 2 : 1;
     __m256d d[2][4];
+    __m128 h[2][4];
     for (int g = 0; g < groups; g++) {
         const __m256d py =
             _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + 4 * g)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
@@ -1182,19 +1188,10 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
                               _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k]))),
                 ve);
     }
-    /* (as ftex_box_rows4: ftex_to_float4's clamps only for a value beyond
-     * the float range) */
-    const __m256d abs = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
-    __m256d big = _mm256_setzero_pd();
     for (int g = 0; g < groups; g++)
-        for (int k = 0; k < n; k++)
-            big = _mm256_or_pd(big, _mm256_cmp_pd(_mm256_and_pd(d[g][k], abs), _mm256_set1_pd(FLT_MAX), _CMP_GT_OQ));
-    const bool clamp = _mm256_movemask_pd(big) != 0;
-    for (int k = 0; k < n; k++) {
-        const __m128 lo = clamp ? ftex_to_float4(d[0][k]) : _mm256_cvtpd_ps(d[0][k]);
-        const __m128 hi = groups > 1 ? (clamp ? ftex_to_float4(d[1][k]) : _mm256_cvtpd_ps(d[1][k])) : lo;
-        o[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
-    }
+        ftex_to_float4_n(d[g], n, h[g]);
+    for (int k = 0; k < n; k++)
+        o[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(h[0][k]), h[groups - 1][k], 1);
     for (int k = n; k < 4; k++)
         o[k] = _mm256_setzero_ps();
 }
