@@ -1240,7 +1240,7 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
     struct hgl_ftex_chunk c;
     c.off = b->x0 - base;
     hgl_ftex_setup_fields(f, &c);
-    __m256 rv[15], lam = _mm256_setzero_ps();
+    __m256 rv[15];
     struct ftex_lanes va; /* (affine: the values the same in every row) */
     if (c.affine) {
         /* the constants once, and the rows' sp, tp, e[1], e[2] in rv[0 .. 3] */
@@ -1279,7 +1279,7 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
                               &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
             for (int k = 0; k < 15; k++)
                 *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
-            v.lam = lam;
+            v.lam = _mm256_setzero_ps(); /* (not read: each pixel's is found) */
         }
         const __m256 fi = _mm256_cvtepi32_ps(_mm256_add_epi32(col, _mm256_set1_epi32(c.off)));
         if (q) { /* the coordinates, the level of detail and the color, held */
