@@ -458,6 +458,13 @@ struct setup_group {
     struct hgl_box_quad q;
 };
 
+/* The number in the batch of the chunk's t-th triangle to set up (t from
+ * t0): t itself, or in bands the one band_tris kept in that place. */
+static inline size_t group_tri(const struct setup_group *g, size_t t, size_t t0)
+{
+    return g->keep ? t0 + g->keep[t - t0] : t;
+}
+
 /* Set up triangle t of the chunk from t0 to t1 into p, in order (g: the
  * group it is in, made when t is the group's first); false when it draws
  * nothing in g's rows. */
@@ -466,7 +473,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
 {
     const struct hgl_rvertex *one[4], *const *vs = one;
     if (!g->quad) {
-        tri_rverts(j, g->keep ? t0 + g->keep[t - t0] : t, t0, v, one);
+        tri_rverts(j, group_tri(g, t, t0), t0, v, one);
     } else {
         const int lane = (int)((t - t0) & 3u);
         if (lane == 0) {
@@ -478,7 +485,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                 /* (each pointer stored where it is read, one by one: a copy
                  * of several at once would wait for their stores to land) */
                 const struct hgl_rvertex *vk[4];
-                tri_rverts(j, g->keep ? t0 + g->keep[t + k - t0] : t + k, t0, v, vk);
+                tri_rverts(j, group_tri(g, t + k, t0), t0, v, vk);
                 for (int i = 0; i < 4; i++)
                     g->vs[k][i] = vk[i];
                 for (int i = 0; i < 3; i++)

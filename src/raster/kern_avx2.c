@@ -888,6 +888,15 @@ AVX2 static inline __m256d ftex_scale4(__m256d v)
     return _mm256_blendv_pd(one, inv, ok);
 }
 
+/* A plane of x coefficient a, y coefficient yb and constant c at the
+ * group's first pixel px of four rows py, as hgl_ftex_rows and
+ * hgl_ftex_setup evaluate it: a px + (yb py + c). */
+AVX2 static inline __m256d ftex_plane_rows4(double a, double px, double yb, __m256d py, double c)
+{
+    return _mm256_add_pd(_mm256_set1_pd(a * px),
+                         _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(yb), py), _mm256_set1_pd(c)));
+}
+
 /* hgl_ftex_setup's values for rows j0 .. j0 + 3 of box b (a triangle not
  * affine: see ftex_box_affine_rows for the others), whose chunks
  * start at the group's first pixel px (see struct ftex_lanes): o[0 .. 8] sp,
@@ -898,12 +907,9 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
                                        double px, int j0, __m128 o[15])
 {
     const __m256d py = _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + j0)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
-    const __m256d sp = _mm256_add_pd(_mm256_set1_pd(f->S[0] * px),
-                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->S[1]), py), _mm256_set1_pd(b->S2)));
-    const __m256d tp = _mm256_add_pd(_mm256_set1_pd(f->T[0] * px),
-                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2)));
-    const __m256d qp = _mm256_add_pd(_mm256_set1_pd(f->Q[0] * px),
-                                     _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->Q[1]), py), _mm256_set1_pd(b->Q2)));
+    const __m256d sp = ftex_plane_rows4(f->S[0], px, f->S[1], py, b->S2);
+    const __m256d tp = ftex_plane_rows4(f->T[0], px, f->T[1], py, b->T2);
+    const __m256d qp = ftex_plane_rows4(f->Q[0], px, f->Q[1], py, b->Q2);
     const __m256d nq = ftex_scale4(qp);
     __m256d d[15];
     d[0] = _mm256_mul_pd(sp, nq);
@@ -916,8 +922,7 @@ AVX2 static inline void ftex_box_rows4(const struct hgl_ftex_args *f, const stru
     if (f->smooth) {
         __m256d E[3];
         for (int k = 0; k < 3; k++)
-            E[k] = _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
-                                 _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k])));
+            E[k] = ftex_plane_rows4(f->a[k], px, b->eb[k], py, b->ec[k]);
         const __m256d ne = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0], E[1]), E[2]));
         for (int k = 0; k < 3; k++) {
             d[9 + k] = _mm256_mul_pd(E[k], ne);
@@ -1176,17 +1181,10 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
     for (int g = 0; g < groups; g++) {
         const __m256d py =
             _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + 4 * g)), _mm256_setr_pd(0.5, 1.5, 2.5, 3.5));
-        d[g][0] = _mm256_mul_pd(_mm256_add_pd(_mm256_set1_pd(f->S[0] * px),
-                                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->S[1]), py), _mm256_set1_pd(b->S2))),
-                                vq);
-        d[g][1] = _mm256_mul_pd(_mm256_add_pd(_mm256_set1_pd(f->T[0] * px),
-                                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(f->T[1]), py), _mm256_set1_pd(b->T2))),
-                                vq);
+        d[g][0] = _mm256_mul_pd(ftex_plane_rows4(f->S[0], px, f->S[1], py, b->S2), vq);
+        d[g][1] = _mm256_mul_pd(ftex_plane_rows4(f->T[0], px, f->T[1], py, b->T2), vq);
         for (int k = 1; k < 3 && f->smooth; k++)
-            d[g][1 + k] = _mm256_mul_pd(
-                _mm256_add_pd(_mm256_set1_pd(f->a[k] * px),
-                              _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->eb[k]), py), _mm256_set1_pd(b->ec[k]))),
-                ve);
+            d[g][1 + k] = _mm256_mul_pd(ftex_plane_rows4(f->a[k], px, b->eb[k], py, b->ec[k]), ve);
     }
     for (int g = 0; g < groups; g++)
         ftex_to_float4_n(d[g], n, h[g]);

@@ -919,9 +919,8 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
      * pixel loop's chunks would give them).  (The rows' lines are not asked
      * for ahead, here or when a group's boxes are found: on this machine
      * each request was no faster than none, and in some pairings 1 to 3%
-     * slower (small_tris).  Untextured,
-     * a mesh's next triangle mostly finds them in the cache: the bunny was
-     * 2.4% slower with them.) */
+     * slower (small_tris).  Untextured, a mesh's next triangle mostly finds
+     * them in the cache: the bunny was 2.4% slower with them.) */
     if (!pl->k->tiny(&b, dp, fb->depth, NULL, NULL, stride, pass))
         return false;
     struct hgl_ftex_args fa;
