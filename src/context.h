@@ -315,6 +315,11 @@ struct hgl_context {
     size_t band_tris;
     double band_share[HGL_POOL_MAX_THREADS]; /* each thread's share of the last bands */
     bool band_timed;                /* band_share from the threads' times */
+    /* the last batch's bands (band_y of draw.c's job), where it was drawn
+     * in bands by band_last_count threads over band_last_rows rows of
+     * tiles (else band_last_count 0) */
+    int band_last[HGL_POOL_MAX_THREADS + 1];
+    int band_last_count, band_last_rows;
     size_t *poly_idx;               /* vertex indices of an unfilled GL_POLYGON */
     size_t cap_poly_idx;
 

@@ -39,14 +39,32 @@ void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct 
  * == n). */
 #define HGL_SOURCE_RUN 32
 typedef void (*hgl_vertex_fn)(void *arg, size_t lo, size_t hi, struct hgl_vertex *out);
-/* plain, if not NULL: the same vertices transformed, plain(arg, vs, lo,
- * hi, out) giving what fn and hgl_transform_vertex would, called instead of
- * them where hgl_transform_plain_ok(vs). */
+/* plain, if not NULL: the same vertices transformed, plain->run(arg, vs,
+ * lo, hi, out) giving what fn and hgl_transform_vertex would, called
+ * instead of them where hgl_transform_plain_ok(vs).  And where its yw and
+ * tris are not NULL too, a sequence of independent triangles (vertex 3 t +
+ * i of the sequence is triangle t's vertex i, from lo) may be made in two
+ * steps, as the same threads may call them:
+ *  - yw(arg, vs, lo, n, y, w): of triangles 0 .. n - 1 (n <= 256) from
+ *    vertex lo, the clip y and w alone that run makes of vertex i of
+ *    triangle t, into y[i][t] and w[i][t];
+ *  - tris(arg, vs, lo, pick, n, out): triangles pick[0], ..., pick[n - 1]
+ *    (from vertex lo) as run makes them, pick[k]'s vertex i into out[3 k +
+ *    i]. */
 struct hgl_vertex_state;
 typedef void (*hgl_plain_fn)(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t hi,
                              struct hgl_rvertex *out);
+typedef void (*hgl_plain_yw_fn)(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t n,
+                                float *const y[3], float *const w[3]);
+typedef void (*hgl_plain_tris_fn)(void *arg, const struct hgl_vertex_state *vs, size_t lo,
+                                  const uint8_t *pick, size_t n, struct hgl_rvertex *out);
+struct hgl_plain_source {
+    hgl_plain_fn run;
+    hgl_plain_yw_fn yw;
+    hgl_plain_tris_fn tris;
+};
 void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn,
-                      hgl_plain_fn plain, void *arg, size_t nv, const uint32_t *remap, size_t n);
+                      const struct hgl_plain_source *plain, void *arg, size_t nv, const uint32_t *remap, size_t n);
 
 /* Append a vertex with the current color to the glBegin/glEnd buffer. */
 void hgl_emit_vertex(struct hgl_context *ctx, double x, double y, double z, double w);

@@ -755,10 +755,16 @@ static void element_vertices(void *arg, size_t lo, size_t hi, struct hgl_vertex 
     }
 }
 
-/* element_vertices transformed (hgl_plain_fn), for arrays that are plain
- * (plain_arrays): each element's position, color and texture coordinates
- * read where they are, or the current color and texture coordinates for a
- * disabled array. */
+/* The element of a sourced draw's vertex k. */
+static inline size_t source_element(const struct element_source *e, size_t k)
+{
+    return e->elem ? e->elem[k] : draw_element(e->indices, e->itype, e->first, k);
+}
+
+/* element_vertices transformed (hgl_plain_source's run), for arrays that
+ * are plain (plain_arrays): each element's position, color and texture
+ * coordinates read where they are, or the current color and texture
+ * coordinates for a disabled array. */
 static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t hi,
                           struct hgl_rvertex *out)
 {
@@ -784,8 +790,7 @@ static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t l
         }
     } else {
         for (size_t k = 0; k < n; k++) {
-            const size_t i =
-                e->elem ? e->elem[lo + k] : draw_element(e->indices, e->itype, e->first, lo + k);
+            const size_t i = source_element(e, lo + k);
             pos[k] = element_at(pa, e->st.pos, i);
             col[k] = ca->enabled ? element_at(ca, e->st.color, i) : ctx->current_color;
             tex[k] = ta->enabled ? element_at(ta, e->st.tex, i) : ctx->current_texcoord;
@@ -794,6 +799,54 @@ static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t l
     hgl_transform_plain(vs, n, pos, col, !ca->enabled || ca->size == 4, tex,
                         !ta->enabled || ta->size == 4, out);
 }
+
+/* element_plain of some triangles of independent ones (hgl_plain_source's
+ * tris): the picked ones' vertices, up to HGL_SOURCE_RUN / 3 triangles at
+ * a time. */
+static void element_plain_tris(void *arg, const struct hgl_vertex_state *vs, size_t lo,
+                               const uint8_t *pick, size_t n, struct hgl_rvertex *out)
+{
+    const struct element_source *e = arg;
+    const struct hgl_context *ctx = e->ctx;
+    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
+                           *ta = &ctx->texcoord_array;
+    const void *pos[HGL_SOURCE_RUN], *col[HGL_SOURCE_RUN], *tex[HGL_SOURCE_RUN];
+    const bool seq = !e->elem && !e->indices;
+    const size_t cs = ca->enabled ? e->st.color : 0, ts = ta->enabled ? e->st.tex : 0;
+    const char *c0 = ca->enabled ? ca->ptr : (const char *)ctx->current_color;
+    const char *t0 = ta->enabled ? ta->ptr : (const char *)ctx->current_texcoord;
+    enum { RUN = HGL_SOURCE_RUN / 3 };
+    for (size_t k0 = 0; k0 < n; k0 += RUN) {
+        const size_t m = n - k0 < RUN ? n - k0 : RUN;
+        for (size_t k = 0; k < 3 * m; k++) {
+            const size_t v = lo + 3 * (size_t)pick[k0 + k / 3] + k % 3;
+            const size_t i = seq ? e->first + v : source_element(e, v);
+            pos[k] = element_at(pa, e->st.pos, i);
+            col[k] = c0 + i * cs;
+            tex[k] = t0 + i * ts;
+        }
+        hgl_transform_plain(vs, 3 * m, pos, col, !ca->enabled || ca->size == 4, tex,
+                            !ta->enabled || ta->size == 4, out + 3 * k0);
+    }
+}
+
+/* The clip y and w alone of independent triangles (hgl_plain_source's
+ * yw): of glDrawArrays' only (the positions a stride apart), vertex i of
+ * each triangle three strides after the one before. */
+static void element_plain_yw(void *arg, const struct hgl_vertex_state *vs, size_t lo, size_t n,
+                             float *const y[3], float *const w[3])
+{
+    const struct element_source *e = arg;
+    const struct hgl_array *pa = &e->ctx->vertex_array;
+    for (size_t i = 0; i < 3; i++)
+        hgl_transform_plain_yw(vs, n, element_at(pa, e->st.pos, e->first + lo + i), 3 * e->st.pos, y[i],
+                               w[i]);
+}
+
+/* The plain sources: with glDrawArrays' positions (no index), also in two
+ * steps. */
+static const struct hgl_plain_source plain_run = {element_plain, NULL, NULL},
+                                     plain_steps = {element_plain, element_plain_yw, element_plain_tris};
 
 /* Are the arrays of a sourced draw plain for element_plain: float x, y, z
  * positions, float RGB or RGBA colors, float s, t or s, t, r, q texture
@@ -825,8 +878,8 @@ static void draw_remapped(struct hgl_context *ctx, enum hgl_prim prim, size_t co
     if (can_source(ctx, prim)) {
         struct element_source src = {ctx, NULL, 0, 0, elem, st};
         leave_current(ctx, count, indices, itype, 0);
-        hgl_draw_sourced(ctx, prim, element_vertices, plain_arrays(ctx) ? element_plain : NULL,
-                         &src, nv, remap, count);
+        hgl_draw_sourced(ctx, prim, element_vertices, plain_arrays(ctx) ? &plain_run : NULL, &src,
+                         nv, remap, count);
         return;
     }
     /* lit (can_source refused), each unique vertex once, in parallel */
@@ -980,8 +1033,10 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
         const size_t f = indices ? 0 : first + k;
         if (source) {
             struct element_source src = {ctx, ix, itype, f, NULL, st};
-            hgl_draw_sourced(ctx, prim, element_vertices,
-                             plain_arrays(ctx) ? element_plain : NULL, &src, m, NULL, m);
+            const struct hgl_plain_source *plain = !plain_arrays(ctx) ? NULL
+                                                   : ix                ? &plain_run
+                                                                       : &plain_steps;
+            hgl_draw_sourced(ctx, prim, element_vertices, plain, &src, m, NULL, m);
         } else {
             struct gather_job job = {ctx, m, f, ix, itype, slot, st, nm};
             hgl_pool_run(m >= GATHER_PARALLEL_MIN ? pool : NULL, gather_job, &job);

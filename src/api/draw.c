@@ -7,6 +7,7 @@
 #include "api/api.h"
 
 #include <limits.h>
+#include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -283,7 +284,8 @@ struct draw_job {
     const struct hgl_vertex_state *vs;
     const struct hgl_vertex *v;   /* transform: n input vertices */
     hgl_vertex_fn src;            /* or, with no v, vertices made by src(src_arg, lo, hi, out) */
-    hgl_plain_fn plain;           /* and transformed by plain, if not NULL (hgl_draw_sourced) */
+    const struct hgl_plain_source *plain; /* and transformed by plain, if not NULL
+                                             (hgl_draw_sourced) */
     void *src_arg;
     size_t n;
     size_t ntris;                 /* the batch */
@@ -313,8 +315,8 @@ static void transform_range(const struct draw_job *j, size_t lo, size_t hi,
     struct hgl_vertex made[HGL_SOURCE_RUN];
     if (j->plain) {
         for (size_t i = lo; i < hi; i += HGL_SOURCE_RUN)
-            j->plain(j->src_arg, j->vs, i, hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN,
-                     out + (i - lo));
+            j->plain->run(j->src_arg, j->vs, i, hi - i < HGL_SOURCE_RUN ? hi : i + HGL_SOURCE_RUN,
+                          out + (i - lo));
         return;
     }
     for (size_t i = lo; i < hi;) {
@@ -733,21 +735,34 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
     return n;
 }
 
-/* In bands, fused: the triangles of t0 .. t1 - 1 (at most SETUP_CHUNK)
- * transformed into out (transform_tris), and the numbers (from t0) of
- * those that may draw in rows b0 up to b1 into keep, in order
- * (hgl_band_keep: the others are drawn by the other bands' threads, and
- * this one neither finds their boxes nor sets them up); returns how many.
- * (Every vertex is transformed whole: the clip coordinates of all, then
- * the rest of the kept ones' only, was slower, the arrays' lines read
- * twice.  The kept ones are found through keep rather than copied to the
- * front: 0.98.) */
-static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, int b0, int b1,
+/* In bands, fused: of the triangles of t0 .. t1 - 1 (at most
+ * SETUP_CHUNK), those that may draw in rows b0 up to b1 (hgl_band_keep:
+ * the others are drawn by the other bands' threads, and this one neither
+ * finds their boxes nor sets them up); returns how many, n.  With a plain
+ * source in two steps, only the clip y and w of every vertex are made
+ * first, and the kept triangles are then made whole into out[0 .. 3 n -
+ * 1] (g->keep NULL).  Else every vertex is made whole into out, as
+ * transform_tris makes them, and the kept ones' numbers (from t0) are put
+ * in keep, in order (g->keep).  (The kept ones are found through keep
+ * rather than copied to the front: 0.98.) */
+static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, struct setup_group *g,
                         struct hgl_rvertex *out, uint8_t *keep)
 {
     _Static_assert(SETUP_CHUNK <= 256, "hgl_band_keep numbers a chunk's triangles in a byte");
+    const size_t lo = j->seq_first + 3 * t0;
+    if (j->plain && j->plain->yw && j->plain->tris) {
+        float y[3][SETUP_CHUNK], w[3][SETUP_CHUNK];
+        float *const yv[3] = {y[0], y[1], y[2]}, *const wv[3] = {w[0], w[1], w[2]};
+        const float *const yc[3] = {y[0], y[1], y[2]}, *const wc[3] = {w[0], w[1], w[2]};
+        j->plain->yw(j->src_arg, j->vs, lo, t1 - t0, yv, wv);
+        const size_t n = hgl_band_keep_yw(j->st, yc, wc, t1 - t0, g->band_y0, g->band_y1, keep);
+        j->plain->tris(j->src_arg, j->vs, lo, keep, n, out);
+        g->keep = NULL;
+        return n;
+    }
     transform_tris(j, t0, t1, out);
-    return hgl_band_keep(j->st, out, t1 - t0, b0, b1, keep);
+    g->keep = keep;
+    return hgl_band_keep(j->st, out, t1 - t0, g->band_y0, g->band_y1, keep);
 }
 
 /* The batch's triangles set up one after the other, each drawn at once:
@@ -763,8 +778,6 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     struct tally tl = {NULL, NULL};
     uint8_t keep[SETUP_CHUNK];
     if (count > 1) {
-        if (j->fused)
-            g.keep = keep;
         g.band_y0 = j->band_y[index];
         g.band_y1 = j->band_y[index + 1];
         tl = thread_tally(ctx, index);
@@ -774,7 +787,7 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
         size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
         if (j->fused && count > 1) /* (in bands: the triangles that may meet the band) */
-            t1 = t0 + band_tris(j, t0, t1, g.band_y0, g.band_y1, made, keep);
+            t1 = t0 + band_tris(j, t0, t1, &g, made, keep);
         else if (j->fused)
             transform_tris(j, t0, t1, made);
         for (size_t t = t0; t < t1; t++)
@@ -941,6 +954,7 @@ static bool bins_for_run(struct hgl_context *ctx)
 #define BAND_BOX_PIXELS 64
 #define BAND_DRAWN_NUM 3
 #define BAND_DRAWN_DEN 4
+#define BAND_STAY 1.0       /* rows' triangles a boundary stays within (choose_bands) */
 
 /* The triangles of the batch before, over the threads' rows, that have
  * their part from tile row r on (tally_add). */
@@ -981,7 +995,8 @@ static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
         /* Each thread's share of the triangles: as many each, or after a
          * run in bands, in proportion to how many each drew in a
          * nanosecond then (one core of the machine may be slower than the
-         * other, for a while), averaged with the share before, and at
+         * other, for a while), an eighth of it with seven eighths of the
+         * share before (a batch's rate is noisy), and at
          * least a quarter of an even share (an empty band's thread has a
          * rate to measure again soon). */
         double share[HGL_POOL_MAX_THREADS], sum = 0.0;
@@ -996,7 +1011,7 @@ static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
         for (int i = 0; i < count; i++) {
             share[i] /= sum;
             if (timed && ctx->band_timed)
-                share[i] = 0.5 * (share[i] + ctx->band_share[i]);
+                share[i] = 0.125 * share[i] + 0.875 * ctx->band_share[i];
             if (share[i] < 0.25 / count)
                 share[i] = 0.25 / count;
             floor_sum += share[i];
@@ -1005,7 +1020,13 @@ static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
             ctx->band_share[i] = share[i] /= floor_sum;
         ctx->band_timed = timed;
         /* the bands: rows of tiles, each row to the band that holds most
-         * of its triangles at the shares' cumulative sums */
+         * of its triangles at the shares' cumulative sums; but a boundary
+         * of the last batch's bands stays where it was while it is within
+         * BAND_STAY of a row's triangles of where this batch's would be
+         * (a boundary that moves takes its row's pixels from one thread's
+         * cache to another's: moved to and fro by the noise of the counts
+         * and rates, it cost small_tris 1.4% of its two-thread frame) */
+        const bool last = ctx->band_last_count == count && ctx->band_last_rows == ty;
         uint64_t total = 0;
         for (int r = 0; r < ty; r++)
             total += band_weight(ctx, count, r);
@@ -1023,8 +1044,23 @@ static void choose_bands(struct hgl_context *ctx, struct draw_job *j)
             while (r < ty && sum_w + 0.5 * (double)band_weight(ctx, count, r) < want)
                 sum_w += (double)band_weight(ctx, count, r++);
             j->band_y[k] = r * HGL_TILE_H;
+            const int rl = last ? ctx->band_last[k] / HGL_TILE_H : -1;
+            if (last && rl >= 0 && rl <= ty && rl >= j->band_y[k - 1] / HGL_TILE_H) {
+                double below = 0.0; /* (the weight of rows 0 .. rl - 1) */
+                for (int q = 0; q < rl; q++)
+                    below += (double)band_weight(ctx, count, q);
+                const int row = want < below ? rl - 1 : rl; /* (the row it would move past) */
+                const double row_w = row >= 0 && row < ty ? (double)band_weight(ctx, count, row) : 0.0;
+                if (fabs(want - below) <= BAND_STAY * row_w)
+                    j->band_y[k] = rl * HGL_TILE_H;
+            }
+            if (j->band_y[k] < j->band_y[k - 1])
+                j->band_y[k] = j->band_y[k - 1];
         }
     }
+    ctx->band_last_count = j->bands ? count : 0;
+    ctx->band_last_rows = ty;
+    memcpy(ctx->band_last, j->band_y, sizeof ctx->band_last);
     for (int i = 0; i < count; i++) {
         ctx->band_count[i].drawn = ctx->band_count[i].area = ctx->band_count[i].ns = 0;
         memset(ctx->band_rows + (size_t)i * ctx->bin_stride, 0,
@@ -1213,7 +1249,8 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim)
  * remap or a src only where hgl_draw_can_index, so only the filled
  * polygons' path reads them). */
 static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
-                             const struct hgl_vertex *v, hgl_vertex_fn src, hgl_plain_fn plain,
+                             const struct hgl_vertex *v, hgl_vertex_fn src,
+                             const struct hgl_plain_source *plain,
                              void *src_arg, size_t nv, const uint32_t *remap, size_t n)
 {
     if (n < (prim == HGL_PRIM_POINTS ? 1u : hgl_prim_is_polygon(prim) ? 3u : 2u) || !ctx->fb.color)
@@ -1315,7 +1352,8 @@ void hgl_draw_indexed(struct hgl_context *ctx, enum hgl_prim prim, const struct 
 }
 
 void hgl_draw_sourced(struct hgl_context *ctx, enum hgl_prim prim, hgl_vertex_fn fn,
-                      hgl_plain_fn plain, void *arg, size_t nv, const uint32_t *remap, size_t n)
+                      const struct hgl_plain_source *plain, void *arg, size_t nv,
+                      const uint32_t *remap, size_t n)
 {
     draw_transformed(ctx, prim, NULL, fn, plain, arg, nv, remap, n);
 }

@@ -243,6 +243,11 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
  * (C, AVX2) keeps the same triangles. */
 size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
                      int b0, int b1, uint8_t *keep);
+/* hgl_band_keep of triangles given by their vertices' clip y and w alone:
+ * vertex i of triangle t at y[i][t] and w[i][t] (as clip[1] and clip[3]).
+ * Each path keeps what hgl_band_keep keeps of such vertices. */
+size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
+                        const float *const w[3], size_t n, int b0, int b1, uint8_t *keep);
 /* hgl_setup_box of a drawn lane of q, from its folded vertices and box. */
 bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
                         struct hgl_tri_setup *tri);

@@ -344,28 +344,48 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
     return edges_kept(st, tri, det, (const double(*)[3])mag);
 }
 
-/* hgl_band_keep's test of one triangle: 1 to keep it. */
-static inline unsigned band_keep1(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
+/* hgl_band_keep's test of one triangle, from its vertices' clip y and w:
+ * 1 to keep it. */
+static inline unsigned band_keep1(const struct hgl_raster_state *st, const float y[3], const float w[3],
                                   double lo, double hi)
 {
     unsigned below = 1, above = 1; /* (& of each test, not &&: no branches) */
     for (int i = 0; i < 3; i++) {
-        const double w = v[i].clip[3], Y = v[i].clip[1] * st->sy + w * st->oy;
-        const unsigned front = w > 0.0;
-        below &= front & (Y < lo * w);
-        above &= front & (Y > hi * w);
+        const double W = w[i], Y = y[i] * st->sy + W * st->oy;
+        const unsigned front = W > 0.0;
+        below &= front & (Y < lo * W);
+        above &= front & (Y > hi * W);
     }
     return !(below | above);
 }
 
 #define BAND_MARGIN 2.0
 
+/* band_keep1 of triangles from .. n - 1 (its vertices v[3 t] .. v[3 t +
+ * 2]), the kept ones' numbers from keep[kept] on; returns how many are
+ * kept in all. */
 static size_t band_keep_c(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
                           size_t from, size_t n, double lo, double hi, size_t kept, uint8_t *keep)
 {
     for (size_t t = from; t < n; t++) {
+        const struct hgl_rvertex *a = v + 3 * t;
+        const float y[3] = {a[0].clip[1], a[1].clip[1], a[2].clip[1]};
+        const float w[3] = {a[0].clip[3], a[1].clip[3], a[2].clip[3]};
         keep[kept] = (uint8_t)t;
-        kept += band_keep1(st, v + 3 * t, lo, hi);
+        kept += band_keep1(st, y, w, lo, hi);
+    }
+    return kept;
+}
+
+/* band_keep_c of vertex i of triangle t at y[i][t] and w[i][t]. */
+static size_t band_keep_yw_c(const struct hgl_raster_state *st, const float *const y[3],
+                             const float *const w[3], size_t from, size_t n, double lo, double hi,
+                             size_t kept, uint8_t *keep)
+{
+    for (size_t t = from; t < n; t++) {
+        const float ty[3] = {y[0][t], y[1][t], y[2][t]}, tw[3] = {w[0][t], w[1][t], w[2][t]};
+        keep[kept] = (uint8_t)t;
+        kept += band_keep1(st, ty, tw, lo, hi);
     }
     return kept;
 }
@@ -377,17 +397,38 @@ static size_t band_keep_c(const struct hgl_raster_state *st, const struct hgl_rv
 
 #define AVX2 __attribute__((target("avx2")))
 
-/* hgl_band_keep four triangles at a time, band_keep1's operations a
- * triangle a lane (the same bits), the kept ones' numbers written four
- * bytes at a time from a table of the 16 masks. */
-AVX2 static size_t band_keep_avx2(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
-                                  size_t n, double lo, double hi, uint8_t *keep)
+/* The kept numbers of four triangles t .. t + 3 from keep[kept] on,
+ * written four bytes at a time from a table of the 16 masks (m: bit l for
+ * triangle t + l kept); returns how many are kept in all. */
+static inline size_t band_keep_write(unsigned m, size_t t, size_t kept, uint8_t *keep)
 {
     static const uint32_t packed[16] = {
         0,          0,          1,          0x100,      2,          0x200,      0x201,      0x20100,
         3,          0x300,      0x301,      0x30100,    0x302,      0x30200,    0x30201,    0x3020100};
+    const uint32_t at = packed[m] + (uint32_t)t * 0x01010101u;
+    memcpy(keep + kept, &at, 4);
+    return kept + (size_t)__builtin_popcount(m);
+}
+
+/* band_keep1's tests of vertex i of four triangles at once, a triangle a
+ * lane (the same bits), y and w its clip y and w: the lanes of below and
+ * above left set where it is in front beyond lo, beyond hi. */
+AVX2 static inline void band_lanes(__m128 y, __m128 w, __m256d sy, __m256d oy, __m256d vlo, __m256d vhi,
+                                   __m256d *below, __m256d *above)
+{
+    const __m256d W = _mm256_cvtps_pd(w);
+    const __m256d Y = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(y), sy), _mm256_mul_pd(W, oy));
+    const __m256d front = _mm256_cmp_pd(W, _mm256_setzero_pd(), _CMP_GT_OQ);
+    *below = _mm256_and_pd(*below, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vlo, W), _CMP_LT_OQ)));
+    *above = _mm256_and_pd(*above, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vhi, W), _CMP_GT_OQ)));
+}
+
+/* hgl_band_keep four triangles at a time (band_lanes). */
+AVX2 static size_t band_keep_avx2(const struct hgl_raster_state *st, const struct hgl_rvertex *v,
+                                  size_t n, double lo, double hi, uint8_t *keep)
+{
     const __m256d sy = _mm256_set1_pd(st->sy), oy = _mm256_set1_pd(st->oy);
-    const __m256d vlo = _mm256_set1_pd(lo), vhi = _mm256_set1_pd(hi), zero = _mm256_setzero_pd();
+    const __m256d vlo = _mm256_set1_pd(lo), vhi = _mm256_set1_pd(hi);
     size_t kept = 0, t = 0;
     for (; t + 4 <= n; t += 4) {
         __m256d below = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), above = below;
@@ -396,19 +437,32 @@ AVX2 static size_t band_keep_avx2(const struct hgl_raster_state *st, const struc
             /* y and w of the four triangles' vertex i */
             const __m128 A = _mm_loadu_ps(a[0].clip), B = _mm_loadu_ps(a[3].clip);
             const __m128 C = _mm_loadu_ps(a[6].clip), D = _mm_loadu_ps(a[9].clip);
-            const __m128 y = _mm_movehl_ps(_mm_unpacklo_ps(C, D), _mm_unpacklo_ps(A, B));
-            const __m256d W = _mm256_cvtps_pd(_mm_movehl_ps(_mm_unpackhi_ps(C, D), _mm_unpackhi_ps(A, B)));
-            const __m256d Y = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(y), sy), _mm256_mul_pd(W, oy));
-            const __m256d front = _mm256_cmp_pd(W, zero, _CMP_GT_OQ);
-            below = _mm256_and_pd(below, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vlo, W), _CMP_LT_OQ)));
-            above = _mm256_and_pd(above, _mm256_and_pd(front, _mm256_cmp_pd(Y, _mm256_mul_pd(vhi, W), _CMP_GT_OQ)));
+            band_lanes(_mm_movehl_ps(_mm_unpacklo_ps(C, D), _mm_unpacklo_ps(A, B)),
+                       _mm_movehl_ps(_mm_unpackhi_ps(C, D), _mm_unpackhi_ps(A, B)), sy, oy, vlo, vhi,
+                       &below, &above);
         }
-        const unsigned m = 15u & ~(unsigned)_mm256_movemask_pd(_mm256_or_pd(below, above));
-        const uint32_t at = packed[m] + (uint32_t)t * 0x01010101u;
-        memcpy(keep + kept, &at, 4);
-        kept += (size_t)__builtin_popcount(m);
+        kept = band_keep_write(15u & ~(unsigned)_mm256_movemask_pd(_mm256_or_pd(below, above)), t, kept,
+                               keep);
     }
     return band_keep_c(st, v, t, n, lo, hi, kept, keep);
+}
+
+/* hgl_band_keep_yw four triangles at a time (band_lanes). */
+AVX2 static size_t band_keep_yw_avx2(const struct hgl_raster_state *st, const float *const y[3],
+                                     const float *const w[3], size_t n, double lo, double hi,
+                                     uint8_t *keep)
+{
+    const __m256d sy = _mm256_set1_pd(st->sy), oy = _mm256_set1_pd(st->oy);
+    const __m256d vlo = _mm256_set1_pd(lo), vhi = _mm256_set1_pd(hi);
+    size_t kept = 0, t = 0;
+    for (; t + 4 <= n; t += 4) {
+        __m256d below = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), above = below;
+        for (int i = 0; i < 3; i++)
+            band_lanes(_mm_loadu_ps(y[i] + t), _mm_loadu_ps(w[i] + t), sy, oy, vlo, vhi, &below, &above);
+        kept = band_keep_write(15u & ~(unsigned)_mm256_movemask_pd(_mm256_or_pd(below, above)), t, kept,
+                               keep);
+    }
+    return band_keep_yw_c(st, y, w, t, n, lo, hi, kept, keep);
 }
 
 bool hgl_box_quad_ok(void)
@@ -586,6 +640,15 @@ size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex
         return band_keep_avx2(st, v, n, lo, hi, keep);
     return band_keep_c(st, v, 0, n, lo, hi, 0, keep);
 }
+
+size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
+                        const float *const w[3], size_t n, int b0, int b1, uint8_t *keep)
+{
+    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
+    if (hgl_box_quad_ok())
+        return band_keep_yw_avx2(st, y, w, n, lo, hi, keep);
+    return band_keep_yw_c(st, y, w, 0, n, lo, hi, 0, keep);
+}
 #else
 bool hgl_box_quad_ok(void)
 {
@@ -605,6 +668,12 @@ size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex
                      int b0, int b1, uint8_t *keep)
 {
     return band_keep_c(st, v, 0, n, (double)b0 - BAND_MARGIN, (double)b1 + BAND_MARGIN, 0, keep);
+}
+
+size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
+                        const float *const w[3], size_t n, int b0, int b1, uint8_t *keep)
+{
+    return band_keep_yw_c(st, y, w, 0, n, (double)b0 - BAND_MARGIN, (double)b1 + BAND_MARGIN, 0, keep);
 }
 #endif
 

@@ -286,6 +286,77 @@ transform_plain_avx2(const struct hgl_vertex_state *vs, size_t n, const void *co
 }
 #endif
 
+/* hgl_transform_plain_yw of one vertex: the sums in the order of every
+ * path of hgl_transform_plain (and of hgl_mat_transform, w's product with
+ * 1 being the column itself). */
+static inline void plain_yw1(const double *m, const char *p, float *y, float *w)
+{
+    float f[3];
+    memcpy(f, p, sizeof f);
+    const double x = f[0], u = f[1], z = f[2];
+    *y = hgl_to_float(((m[1] * x + m[5] * u) + m[9] * z) + m[13]);
+    *w = hgl_to_float(((m[3] * x + m[7] * u) + m[11] * z) + m[15]);
+}
+
+#if defined(HGL_TRANSFORM_AVX2)
+/* plain_yw1 of four vertices at once, a vertex a lane. */
+__attribute__((target("avx2"))) static void plain_yw_avx2(const double *m, size_t n, const char *p,
+                                                          size_t stride, float *y, float *w)
+{
+    const __m256d y0 = _mm256_set1_pd(m[1]), y1 = _mm256_set1_pd(m[5]);
+    const __m256d y2 = _mm256_set1_pd(m[9]), y3 = _mm256_set1_pd(m[13]);
+    const __m256d w0 = _mm256_set1_pd(m[3]), w1 = _mm256_set1_pd(m[7]);
+    const __m256d w2 = _mm256_set1_pd(m[11]), w3 = _mm256_set1_pd(m[15]);
+    const __m256d fmax = _mm256_set1_pd(FLT_MAX), sign = _mm256_set1_pd(-0.0);
+    size_t k = 0;
+    for (; k + 4 <= n; k += 4, p += 4 * stride) {
+        const char *b = p + stride, *c = b + stride, *d = c + stride;
+        const __m128 ab = _mm_unpacklo_ps(load2f(p), load2f(b)); /* x0 x1 y0 y1 */
+        const __m128 cd = _mm_unpacklo_ps(load2f(c), load2f(d));
+        const __m128 z = _mm_movelh_ps(_mm_unpacklo_ps(load1f(p + 8), load1f(b + 8)),
+                                       _mm_unpacklo_ps(load1f(c + 8), load1f(d + 8)));
+        const __m256d X = _mm256_cvtps_pd(_mm_movelh_ps(ab, cd));
+        const __m256d U = _mm256_cvtps_pd(_mm_movehl_ps(cd, ab)), Z = _mm256_cvtps_pd(z);
+        const __m256d cy = _mm256_add_pd(
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(y0, X), _mm256_mul_pd(y1, U)), _mm256_mul_pd(y2, Z)),
+            y3);
+        const __m256d cw = _mm256_add_pd(
+            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w0, X), _mm256_mul_pd(w1, U)), _mm256_mul_pd(w2, Z)),
+            w3);
+        const __m256d big = _mm256_or_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, cy), fmax, _CMP_GT_OQ),
+                                         _mm256_cmp_pd(_mm256_andnot_pd(sign, cw), fmax, _CMP_GT_OQ));
+        if (_mm256_movemask_pd(big)) {
+            double dy[4], dw[4];
+            _mm256_storeu_pd(dy, cy);
+            _mm256_storeu_pd(dw, cw);
+            for (int i = 0; i < 4; i++) {
+                y[k + i] = hgl_to_float(dy[i]);
+                w[k + i] = hgl_to_float(dw[i]);
+            }
+        } else {
+            _mm_storeu_ps(y + k, _mm256_cvtpd_ps(cy));
+            _mm_storeu_ps(w + k, _mm256_cvtpd_ps(cw));
+        }
+    }
+    for (; k < n; k++, p += stride)
+        plain_yw1(m, p, &y[k], &w[k]);
+}
+#endif
+
+void hgl_transform_plain_yw(const struct hgl_vertex_state *vs, size_t n, const void *pos,
+                            size_t stride, float *y, float *w)
+{
+    const char *p = pos;
+#if defined(HGL_TRANSFORM_AVX2)
+    if (hgl_kernels() == &hgl_kernels_avx2) {
+        plain_yw_avx2(vs->mvp, n, p, stride, y, w);
+        return;
+    }
+#endif
+    for (size_t k = 0; k < n; k++, p += stride)
+        plain_yw1(vs->mvp, p, &y[k], &w[k]);
+}
+
 /* The same steps as hgl_transform_vertex's, in one loop: with SSE2 the
  * inputs go straight into registers (a vector loaded from a copy just made
  * in pieces would wait for the pieces' stores), and with w = 1 the matrix's

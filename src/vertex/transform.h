@@ -61,4 +61,12 @@ void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void
                          const void *const color[], bool color4, const void *const tex[],
                          bool tex4, struct hgl_rvertex *out);
 
+/* The clip y and w alone that hgl_transform_plain makes of n vertices
+ * whose positions (three floats x, y, z, any alignment) are at pos, pos +
+ * stride, pos + 2 stride and so on (bytes), bit for bit, into y[k] and
+ * w[k]: enough to tell which rows a triangle may meet before the rest is
+ * made. */
+void hgl_transform_plain_yw(const struct hgl_vertex_state *vs, size_t n, const void *pos,
+                            size_t stride, float *y, float *w);
+
 #endif

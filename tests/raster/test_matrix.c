@@ -890,6 +890,82 @@ static void test_transform_plain(void **state)
     assert_true(checked > 4000 * 20);
     assert_true(full_products > 100); /* (the fallback was reached) */
 }
+
+/* hgl_transform_plain_yw must give the clip y and w that
+ * hgl_transform_plain gives (which test_transform_plain holds to
+ * hgl_transform_vertex), bit for bit, in every implementation: positions
+ * a stride apart from 12 to 64 bytes at an odd place, runs of 1 to 40
+ * vertices (the vector loop's four and the rest), with the special values
+ * of test_transform_plain in the matrix and the positions (products beyond
+ * the float range, which become infinities, and NaN). */
+static void test_transform_plain_yw(void **state)
+{
+    (void)state;
+    unsigned seed = 0x7e11u;
+    struct hgl_vertex_state vs;
+    memset(&vs, 0, sizeof vs);
+    hgl_mat_identity(vs.modelview);
+    hgl_mat_identity(vs.texture_matrix);
+    vs.texture_identity = true;
+    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    enum { MAXV = 40 };
+    unsigned char mem[MAXV * 64 + 16];
+    int ran[3] = {0, 0, 0}, checked = 0, beyond = 0;
+    for (int it = 0; it < 3000; it++) {
+        for (int i = 0; i < 16; i++) {
+            const unsigned r = NEXT();
+            vs.mvp[i] = r % 5 ? ((double)(r % 2001) - 1000.0) / 9.0 : special[(r >> 3) % nspecial];
+        }
+        const size_t n = 1 + NEXT() % MAXV, stride = 12 + NEXT() % 53;
+        unsigned char *base = mem + 1 + NEXT() % 7;
+        const void *pos[MAXV], *col[MAXV], *tex[MAXV];
+        static const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f}, st[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        for (size_t k = 0; k < n; k++) {
+            float f[3];
+            for (int c = 0; c < 3; c++) {
+                const unsigned r = NEXT();
+                f[c] = r % 3 ? (float)((double)(r % 4001) / 1000.0 - 2.0) : cspecial[(r >> 2) % ncspecial];
+            }
+            memcpy(base + k * stride, f, sizeof f);
+            pos[k] = base + k * stride;
+            col[k] = white;
+            tex[k] = st;
+        }
+        for (int im = 0; im < 3; im++) {
+            if (!hgl_kernels_force(impls[im]))
+                continue;
+            ran[im]++;
+            struct hgl_rvertex want[MAXV];
+            float y[MAXV + 1], w[MAXV + 1];
+            y[n] = w[n] = 12345.0f; /* (nothing past the n-th is written) */
+            hgl_transform_plain(&vs, n, pos, col, true, tex, true, want);
+            hgl_transform_plain_yw(&vs, n, base, stride, y, w);
+            assert_true(y[n] == 12345.0f && w[n] == 12345.0f);
+            for (size_t k = 0; k < n; k++) {
+                const float got[2] = {y[k], w[k]}, ref[2] = {want[k].clip[1], want[k].clip[3]};
+                for (int c = 0; c < 2; c++) {
+                    uint32_t a, b;
+                    memcpy(&a, &got[c], 4);
+                    memcpy(&b, &ref[c], 4);
+                    if (got[c] != got[c] && ref[c] != ref[c])
+                        continue; /* (a NaN's payload is not a value) */
+                    if (a != b)
+                        fail_msg("%s, iteration %d, vertex %zu: clip %s is %08x, hgl_transform_plain gives %08x",
+                                 impls[im], it, k, c ? "w" : "y", a, b);
+                    beyond += isinf(ref[c]) != 0;
+                    checked++;
+                }
+            }
+        }
+    }
+    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+        hgl_kernels_force("c");
+    print_message("plain y and w: c %d, sse2 %d, avx2 %d runs; %d values, %d beyond the float range\n",
+                  ran[0], ran[1], ran[2], checked, beyond);
+    assert_int_equal(ran[0], 3000);
+    assert_true(checked > 3000 * 20);
+    assert_true(beyond > 100); /* (the vector loop's scalar conversion was reached) */
+}
 #undef NEXT
 
 int main(void)
@@ -907,6 +983,7 @@ int main(void)
         cmocka_unit_test(test_texture_identity_shortcut),
         cmocka_unit_test(test_transform_clip_colors),
         cmocka_unit_test(test_transform_plain),
+        cmocka_unit_test(test_transform_plain_yw),
         cmocka_unit_test(test_invert_known),
         cmocka_unit_test(test_invert_random),
         cmocka_unit_test(test_invert_singular),

@@ -1077,6 +1077,21 @@ static void test_band_keep(void **state)
                 fail_msg("%s, iteration %d: %zu kept, where %s keeps %zu (or others)", impls[im], iter,
                          nk, impls[0], nfirst);
             }
+            /* the same from the clip y and w alone, vertex i of triangle t
+             * at y[i][t] and w[i][t] */
+            float y[3][MAXN], w[3][MAXN];
+            for (size_t t = 0; t < n; t++)
+                for (int i = 0; i < 3; i++) {
+                    y[i][t] = v[3 * t + i].clip[1];
+                    w[i][t] = v[3 * t + i].clip[3];
+                }
+            const float *const yv[3] = {y[0], y[1], y[2]}, *const wv[3] = {w[0], w[1], w[2]};
+            uint8_t keep_yw[MAXN];
+            memset(keep_yw, 0xee, sizeof keep_yw);
+            const size_t nyw = hgl_band_keep_yw(&st, yv, wv, n, b0, b1, keep_yw);
+            if (nyw != nfirst || memcmp(keep_yw, first, nyw) != 0)
+                fail_msg("%s, iteration %d: %zu kept from y and w, where %s keeps %zu (or others)",
+                         impls[im], iter, nyw, impls[0], nfirst);
         }
         for (size_t t = 0, k = 0; t < n; t++) {
             const bool is_kept = k < nfirst && first[k] == t;

@@ -812,6 +812,50 @@ static void quads(void)
     glEnd();
 }
 
+/* n small triangles from float arrays (glDrawArrays from element first:
+ * the one-step transform, and in bands the clip y and w first), x, y, z
+ * positions a few pixels apart, RGB or RGBA colors (rgba) and s, t
+ * coordinates, interleaved (one stride) or each array packed; some
+ * vertices behind the eye under a perspective. */
+static void array_tris(unsigned seed, int first, int n, bool rgba, bool interleaved)
+{
+    enum { NA = 3 * 3000 };
+    static GLfloat v[NA][9], p[NA][3], c[NA][4], t[NA][2];
+    unsigned s = seed;
+    for (int i = first / 3; i < first / 3 + n && 3 * i + 2 < NA; i++) {
+        const float cx = lcg(&s) * 2.4f - 1.2f, cy = lcg(&s) * 2.4f - 1.2f, cz = lcg(&s) * 2.6f - 1.0f;
+        for (int k = 0; k < 3; k++) {
+            GLfloat *e = v[3 * i + k];
+            e[0] = cx + (lcg(&s) - 0.5f) * 0.04f;
+            e[1] = cy + (lcg(&s) - 0.5f) * 0.15f;
+            e[2] = cz + (lcg(&s) - 0.5f) * 0.05f;
+            for (int j = 3; j < 7; j++)
+                e[j] = lcg(&s) * 1.2f - 0.1f;
+            e[7] = lcg(&s) * 3.0f - 1.0f;
+            e[8] = lcg(&s) * 3.0f - 1.0f;
+            memcpy(p[3 * i + k], e, 3 * sizeof *e);
+            memcpy(c[3 * i + k], e + 3, 4 * sizeof *e);
+            memcpy(t[3 * i + k], e + 7, 2 * sizeof *e);
+        }
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    if (interleaved) {
+        glVertexPointer(3, GL_FLOAT, sizeof v[0], v[0]);
+        glColorPointer(rgba ? 4 : 3, GL_FLOAT, sizeof v[0], v[0] + 3);
+        glTexCoordPointer(2, GL_FLOAT, sizeof v[0], v[0] + 7);
+    } else {
+        glVertexPointer(3, GL_FLOAT, 0, p);
+        glColorPointer(rgba ? 4 : 3, GL_FLOAT, rgba ? 0 : sizeof c[0], c);
+        glTexCoordPointer(2, GL_FLOAT, 0, t);
+    }
+    glDrawArrays(GL_TRIANGLES, first, 3 * n);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+}
+
 /* Texturing on, with the perspective hint, seen in perspective tilted by
  * `tilt` degrees. */
 static void textured_view(GLenum hint, float tilt)
@@ -935,6 +979,18 @@ static void scene(int k)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
         break;
+    case 10: /* small textured triangles from float arrays, then more in
+              * perspective, some behind the eye */
+        glEnable(GL_TEXTURE_2D);
+        array_tris(70, 0, 2000, true, false);
+        array_tris(71, 3 * 1500, 1500, false, true); /* (from element 4500) */
+        glDisable(GL_TEXTURE_2D);
+        glMatrixMode(GL_PROJECTION);
+        glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
+        glMatrixMode(GL_MODELVIEW);
+        glTranslatef(0, 0, -1.2f);
+        array_tris(72, 3 * 100, 900, true, true);
+        break;
     default: /* stacked textured quads: whole chunks hidden */
         glEnable(GL_TEXTURE_2D);
         glDepthFunc(GL_LEQUAL);
@@ -944,7 +1000,7 @@ static void scene(int k)
         break;
     }
 }
-#define NSCENES 10
+#define NSCENES 11
 
 static void reset(void)
 {
@@ -1013,7 +1069,7 @@ static void test_scenes_identical(void **state)
             size_t drawn = 0;
             for (size_t p = 0; p < (size_t)W * H; p++)
                 drawn += memcmp(ref + ((size_t)k * W * H + p) * 4, "\0\0\0\0", 4) != 0;
-            assert_true(drawn > (size_t)W * H / 10);
+            if (!(drawn > (size_t)W * H / 10)) fail_msg("scene %d drew %zu", k, drawn);
         }
         /* with threads, the batches shared as their counts say, in tiles
          * and in bands of rows (draw.c) */
