@@ -744,7 +744,12 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
  * 1] (g->keep NULL).  Else every vertex is made whole into out, as
  * transform_tris makes them, and the kept ones' numbers (from t0) are put
  * in keep, in order (g->keep).  (The kept ones are found through keep
- * rather than copied to the front: 0.98.) */
+ * rather than copied to the front: 0.98.  Not inline: its y and w in
+ * draw_each's frame made small_tris at one thread, where it is not
+ * called, take 1.06 times as long with the same instructions.) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, struct setup_group *g,
                         struct hgl_rvertex *out, uint8_t *keep)
 {

@@ -1466,8 +1466,83 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
                     : tiny_halves(b, d, zbuf, c, rgba, stride, pass, 1);
 }
 
+/* --- the small box's stage with AVX-512: a row of up to eight pixels a
+ * vector of doubles, and the lanes' masks in mask registers (the
+ * coverage's, the depth test's, and those of the depth buffer's masked
+ * loads and stores), the same operations lane by lane as tiny_halves's;
+ * smooth boxes take tiny_halves */
+
+#define AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq")))
+
+AVX512 static bool tiny_avx512(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
+                               uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
+                               size_t stride, unsigned *pass)
+{
+    if (c)
+        return b->w > 4 ? tiny_halves(b, d, zbuf, c, rgba, stride, pass, 2)
+                        : tiny_halves(b, d, zbuf, c, rgba, stride, pass, 1);
+    const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0),
+                                     _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
+    __m512d ax[3];
+    for (int k = 0; k < 3; k++)
+        ax[k] = _mm512_mul_pd(_mm512_set1_pd(b->e[k][0]), px);
+    /* the coverage of every row first: a pixel in doubt sends the box to
+     * the rows before anything is written */
+    const unsigned cols = (1u << b->w) - 1u;
+    unsigned rows[HGL_TINY_H], any = 0;
+    for (int j = 0; j < b->h; j++) {
+        const double py = (double)(b->y0 + j) + 0.5;
+        __mmask8 in = 0xff, out = 0;
+        for (int k = 0; k < 3; k++) {
+            const __m512d E = _mm512_add_pd(ax[k], _mm512_set1_pd(b->e[k][1] * py + b->e[k][2]));
+            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
+            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
+        }
+        if (~(unsigned)(in | out) & cols)
+            return false;
+        rows[j] = in & cols;
+        any |= rows[j];
+    }
+    for (int j = 0; j < b->h; j++)
+        pass[j] = 0;
+    if (!any)
+        return true;
+    /* the depth stage (depth_values4's and depth_pass4's operations),
+     * reading and writing only the row's passing pixels */
+    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(b->z[0]), px);
+    const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
+    const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
+    const __m256i zmax = _mm256_set1_epi32((int)d->max);
+    for (int j = 0; j < b->h; j++) {
+        const __mmask8 row = (__mmask8)rows[j];
+        if (!row)
+            continue;
+        const double py = (b->y0 + j) + 0.5;
+        uint32_t *zrow = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
+        const double rz = b->z[1] * py + b->z[2];
+        const __m512d v = _mm512_add_pd(
+            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_set1_pd(rz)), scale), offset), toffset);
+        const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
+        const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
+        const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
+        const __m256i z = _mm256_mask_mov_epi32(_mm256_maskz_mov_epi32(gt0, t), ge1, zmax);
+        const __m256i stored = _mm256_maskz_loadu_epi32(row, zrow);
+        const __mmask8 ok = (__mmask8)((d->func & 1 ? _mm256_cmplt_epu32_mask(z, stored) : 0) |
+                                       (d->func & 2 ? _mm256_cmpeq_epu32_mask(z, stored) : 0) |
+                                       (d->func & 4 ? _mm256_cmpgt_epu32_mask(z, stored) : 0));
+        pass[j] = row & ok;
+        if (d->write)
+            _mm256_mask_storeu_epi32(zrow, row & ok, z);
+    }
+    return true;
+}
+
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
                                              color_avx2,  zrange_avx2, bilinear_avx2,
                                              trilinear_avx2, ftex_avx2, tiny_avx2,
-                                             ftex_box_avx2, ftex_flush_avx2};
+                                             ftex_box_avx2, ftex_flush_avx2, true};
+const struct hgl_kernels hgl_kernels_avx512 = {"avx512",    cov_avx2,    depth_avx2,
+                                               color_avx2,  zrange_avx2, bilinear_avx2,
+                                               trilinear_avx2, ftex_avx2, tiny_avx512,
+                                               ftex_box_avx2, ftex_flush_avx2, true};
 #endif

@@ -175,6 +175,9 @@ struct hgl_kernels {
     void (*ftex_box)(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
                      size_t stride, struct hgl_ftex_queue *q);
     void (*ftex_flush)(struct hgl_ftex_queue *q);
+    /* the CPU has AVX2, and the vertex stage, the set-up and the bands'
+     * tests take their AVX2 paths (transform.c, light.c, setup.c) */
+    bool avx2;
 };
 
 extern const struct hgl_kernels hgl_kernels_c;
@@ -191,12 +194,15 @@ void hgl_ftex_flush_none(struct hgl_ftex_queue *q);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;
+/* AVX2's, with the small box's stage eight doubles a vector (AVX-512 F,
+ * VL and DQ) */
+extern const struct hgl_kernels hgl_kernels_avx512;
 #endif
 
 /* The kernels in use (chosen at the first call). */
 const struct hgl_kernels *hgl_kernels(void);
 
-/* Use the named implementation ("c", "sse2", "avx2") from now on; false
+/* Use the named implementation ("c", "sse2", "avx2", "avx512") from now on; false
  * (and nothing changed) when it is unknown or the CPU cannot run it.  For
  * tests; not to be called while a draw runs. */
 bool hgl_kernels_force(const char *name);

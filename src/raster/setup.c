@@ -467,7 +467,7 @@ AVX2 static size_t band_keep_yw_avx2(const struct hgl_raster_state *st, const fl
 
 bool hgl_box_quad_ok(void)
 {
-    return hgl_kernels() == &hgl_kernels_avx2;
+    return hgl_kernels()->avx2;
 }
 
 /* pixel_span's margin 1e-12 |v| + 1e-9, lane by lane. */

@@ -26,6 +26,9 @@ static const struct hgl_kernels *by_name(const char *name)
         return &hgl_kernels_sse2;
     if (!strcmp(name, "avx2") && __builtin_cpu_supports("avx2"))
         return &hgl_kernels_avx2;
+    if (!strcmp(name, "avx512") && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq"))
+        return &hgl_kernels_avx512;
 #endif
     return NULL;
 }
@@ -36,6 +39,8 @@ static void choose(void)
     const char *e = getenv("HGL_SIMD");
     if (e && *e)
         k = by_name(e);
+    if (!k)
+        k = by_name("avx512");
     if (!k)
         k = by_name("avx2");
     if (!k)

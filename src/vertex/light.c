@@ -388,7 +388,7 @@ AVX2 static void light4_sums_avx2(const struct hgl_lighting *l, const struct hgl
 bool hgl_light_vertex4_ok(void)
 {
 #if defined(HGL_LIGHT_AVX2)
-    return hgl_kernels() == &hgl_kernels_avx2;
+    return hgl_kernels()->avx2;
 #else
     return false;
 #endif
@@ -399,7 +399,7 @@ void hgl_light_vertex4(const struct hgl_lighting *l, const struct hgl_light_prep
                        const double n[4][3], float out[4][4])
 {
 #if defined(HGL_LIGHT_AVX2)
-    if (hgl_kernels() == &hgl_kernels_avx2) {
+    if (hgl_kernels()->avx2) {
         light4_avx2(l, p, face, m, eye, n, out);
         return;
     }
@@ -413,7 +413,7 @@ void hgl_light_sums(const struct hgl_lighting *l, const struct hgl_light_prep *p
                     const double n[4][3], bool four, double out[4][3])
 {
 #if defined(HGL_LIGHT_AVX2)
-    if (four && hgl_kernels() == &hgl_kernels_avx2) {
+    if (four && hgl_kernels()->avx2) {
         light4_sums_avx2(l, p, face, m, eye, n, out);
         return;
     }

@@ -348,7 +348,7 @@ void hgl_transform_plain_yw(const struct hgl_vertex_state *vs, size_t n, const v
 {
     const char *p = pos;
 #if defined(HGL_TRANSFORM_AVX2)
-    if (hgl_kernels() == &hgl_kernels_avx2) {
+    if (hgl_kernels()->avx2) {
         plain_yw_avx2(vs->mvp, n, p, stride, y, w);
         return;
     }
@@ -369,7 +369,7 @@ void hgl_transform_plain(const struct hgl_vertex_state *vs, size_t n, const void
                          bool tex4, struct hgl_rvertex *out)
 {
 #if defined(HGL_TRANSFORM_AVX2)
-    if (hgl_kernels() == &hgl_kernels_avx2) {
+    if (hgl_kernels()->avx2) {
         transform_plain_avx2(vs, n, pos, color, color4, tex, tex4, out);
         return;
     }

@@ -182,9 +182,9 @@ static void test_random(void **state)
 static void test_four(void **state)
 {
     (void)state;
-    static const char *const names[] = {"c", "sse2", "avx2"};
+    static const char *const names[] = {"c", "sse2", "avx2", "avx512"};
     int ran = 0, simd = 0;
-    for (int im = 0; im < 3; im++) {
+    for (int im = 0; im < 4; im++) {
         if (!hgl_kernels_force(names[im]))
             continue;
         ran++;

@@ -820,8 +820,8 @@ static void test_transform_plain(void **state)
     hgl_mat_identity(vs.texture_matrix);
     vs.texture_identity = true;
     unsigned char mem[32 * 48 + 64];
-    int checked = 0, full_products = 0, ran[3] = {0, 0, 0};
-    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    int checked = 0, full_products = 0, ran[4] = {0, 0, 0, 0};
+    static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     for (int it = 0; it < 4000; it++) {
         for (int i = 0; i < 16; i++) {
             const unsigned r = NEXT();
@@ -846,7 +846,7 @@ static void test_transform_plain(void **state)
         }
         /* each implementation the machine has (raster/simd.c chooses the
          * vertex stage's with the pixel loop's) */
-        for (int im = 0; im < 3; im++) {
+        for (int im = 0; im < 4; im++) {
             if (!hgl_kernels_force(impls[im]))
                 continue;
             ran[im]++;
@@ -883,9 +883,10 @@ static void test_transform_plain(void **state)
         }
     }
     /* (the best implementation again, for the tests after this one) */
-    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+    if (!hgl_kernels_force("avx512") && !hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
-    print_message("plain transform: c %d, sse2 %d, avx2 %d runs\n", ran[0], ran[1], ran[2]);
+    print_message("plain transform: c %d, sse2 %d, avx2 %d, avx512 %d runs\n", ran[0], ran[1], ran[2],
+                  ran[3]);
     assert_int_equal(ran[0], 4000);
     assert_true(checked > 4000 * 20);
     assert_true(full_products > 100); /* (the fallback was reached) */
@@ -907,10 +908,10 @@ static void test_transform_plain_yw(void **state)
     hgl_mat_identity(vs.modelview);
     hgl_mat_identity(vs.texture_matrix);
     vs.texture_identity = true;
-    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     enum { MAXV = 40 };
     unsigned char mem[MAXV * 64 + 16];
-    int ran[3] = {0, 0, 0}, checked = 0, beyond = 0;
+    int ran[4] = {0, 0, 0, 0}, checked = 0, beyond = 0;
     for (int it = 0; it < 3000; it++) {
         for (int i = 0; i < 16; i++) {
             const unsigned r = NEXT();
@@ -931,7 +932,7 @@ static void test_transform_plain_yw(void **state)
             col[k] = white;
             tex[k] = st;
         }
-        for (int im = 0; im < 3; im++) {
+        for (int im = 0; im < 4; im++) {
             if (!hgl_kernels_force(impls[im]))
                 continue;
             ran[im]++;
@@ -958,10 +959,11 @@ static void test_transform_plain_yw(void **state)
             }
         }
     }
-    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+    if (!hgl_kernels_force("avx512") && !hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
-    print_message("plain y and w: c %d, sse2 %d, avx2 %d runs; %d values, %d beyond the float range\n",
-                  ran[0], ran[1], ran[2], checked, beyond);
+    print_message("plain y and w: c %d, sse2 %d, avx2 %d, avx512 %d runs; %d values, %d beyond the "
+                  "float range\n",
+                  ran[0], ran[1], ran[2], ran[3], checked, beyond);
     assert_int_equal(ran[0], 3000);
     assert_true(checked > 3000 * 20);
     assert_true(beyond > 100); /* (the vector loop's scalar conversion was reached) */

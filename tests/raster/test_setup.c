@@ -896,11 +896,11 @@ static void quad_vertex(struct rt_rng *rng, const struct hgl_raster_state *st, d
 static void test_blinn_quad_matches(void **state)
 {
     (void)state;
-    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     struct rt_rng rng = {0x5e7000b};
-    int ran[3] = {0}, decided = 0, drawn = 0, edges = 0, undecided = 0, refused = 0, checked = 0;
+    int ran[4] = {0}, decided = 0, drawn = 0, edges = 0, undecided = 0, refused = 0, checked = 0;
     int finished = 0, planes = 0, offsets = 0;
-    for (int im = 0; im < 3; im++) {
+    for (int im = 0; im < 4; im++) {
         if (!hgl_kernels_force(impls[im]))
             continue;
         ran[im]++;
@@ -1009,13 +1009,13 @@ static void test_blinn_quad_matches(void **state)
             }
         }
     }
-    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+    if (!hgl_kernels_force("avx512") && !hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
     print_message("quad boxes: %d triangles (%d decided, %d of them drawn, %d with their "
                   "edges, %d finished: %d with the depth planes, %d with an offset; %d left to "
-                  "hgl_setup_box; %d refused), c %d sse2 %d avx2 %d\n",
+                  "hgl_setup_box; %d refused), c %d sse2 %d avx2 %d avx512 %d\n",
                   checked, decided, drawn, edges, finished, planes, offsets, undecided, refused,
-                  ran[0], ran[1], ran[2]);
+                  ran[0], ran[1], ran[2], ran[3]);
     assert_int_equal(ran[0], 1);
     if (ran[2]) { /* each outcome reached */
         assert_true(decided > 3000 && drawn > 1000 && decided - drawn > 1000);
@@ -1033,9 +1033,9 @@ static void test_blinn_quad_matches(void **state)
 static void test_band_keep(void **state)
 {
     (void)state;
-    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     struct rt_rng rng = {0x5e7000c};
-    int ran[3] = {0}, left = 0, kept = 0, crossing = 0;
+    int ran[4] = {0}, left = 0, kept = 0, crossing = 0;
     enum { MAXN = 61 };
     for (int iter = 0; iter < 3000; iter++) {
         struct hgl_raster_state st = make_state(0, 0, FW, FH);
@@ -1059,7 +1059,7 @@ static void test_band_keep(void **state)
         uint8_t first[MAXN];
         size_t nfirst = 0;
         bool have = false;
-        for (int im = 0; im < 3; im++) {
+        for (int im = 0; im < 4; im++) {
             if (!hgl_kernels_force(impls[im]))
                 continue;
             ran[im]++;
@@ -1128,10 +1128,11 @@ static void test_band_keep(void **state)
             crossing += hgl_setup_box(&st, &tv[0], &tv[1], &tv[2], &ts) && ts.box.y1 > b0 && ts.box.y0 < b1;
         }
     }
-    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+    if (!hgl_kernels_force("avx512") && !hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
-    print_message("band keep: %d kept (%d with a box in the band), %d left out; c %d sse2 %d avx2 %d\n",
-                  kept, crossing, left, ran[0], ran[1], ran[2]);
+    print_message("band keep: %d kept (%d with a box in the band), %d left out; c %d sse2 %d avx2 %d "
+                  "avx512 %d\n",
+                  kept, crossing, left, ran[0], ran[1], ran[2], ran[3]);
     assert_int_equal(ran[0], 3000);
     assert_true(left > 10000 && kept > 5000 && crossing > 2000);
 }

@@ -143,7 +143,7 @@ static void draw(const struct scene *s, struct hgl_framebuffer *fb, bool tiles, 
 static void test_tiny_as_rows(void **state)
 {
     (void)state;
-    static const char *const impls[3] = {"c", "sse2", "avx2"};
+    static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     struct scene *s = malloc(sizeof *s);
     assert_non_null(s);
     struct hgl_framebuffer fa, fr;
@@ -153,7 +153,7 @@ static void test_tiny_as_rows(void **state)
     const size_t cbytes = (size_t)FW * FH * 4, zbytes = (size_t)FW * FH * sizeof(uint32_t);
     int ran = 0, small = 0, differ = 0, changed = 0;
     struct hgl_sampler sm;
-    for (int im = 0; im < 3; im++) {
+    for (int im = 0; im < 4; im++) {
         if (!hgl_kernels_force(impls[im]))
             continue;
         ran++;
@@ -188,7 +188,7 @@ static void test_tiny_as_rows(void **state)
             }
         }
     }
-    if (!hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
+    if (!hgl_kernels_force("avx512") && !hgl_kernels_force("avx2") && !hgl_kernels_force("sse2"))
         hgl_kernels_force("c");
     print_message("tiny: %d implementations, %d small smooth boxes drawn\n", ran, small);
     hgl_fb_free(&fa);

@@ -41,7 +41,7 @@
 #include "raster/pool.h"
 #include "raster/raster.h"
 
-static const char *const names[] = {"c", "sse2", "avx2"};
+static const char *const names[] = {"c", "sse2", "avx2", "avx512"};
 
 static uint64_t rng = 0x9e3779b97f4a7c15ull;
 static uint64_t next(void)
