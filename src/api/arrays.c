@@ -1009,7 +1009,11 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
      * the rest is gathered into ctx->verts.  Independent primitives without
      * the cache go through in pieces. */
     const bool source = !slot && can_source(ctx, prim);
-    const size_t step = !slot && independent(prim) ? PIECE : count;
+    /* (glDrawArrays' triangles made on demand need no pieces: no vertex
+     * is kept past its chunk, and the threads then draw them in bands in
+     * one run, hgl_draw_sourced) */
+    const bool whole = source && !indices && prim == HGL_PRIM_TRIANGLES;
+    const size_t step = !slot && !whole && independent(prim) ? PIECE : count;
     const size_t piece = step < count ? step : count;
     if (!source && !verts_for(ctx, piece)) {
         hgl_error(ctx, GL_OUT_OF_MEMORY);

@@ -1249,6 +1249,22 @@ bool hgl_draw_can_index(const struct hgl_context *ctx, enum hgl_prim prim)
            ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
 }
 
+/* Room for nv transformed vertices in ctx->rverts; false (and
+ * GL_OUT_OF_MEMORY) without it. */
+static bool rverts_for(struct hgl_context *ctx, size_t nv)
+{
+    if (nv <= ctx->cap_rverts)
+        return true;
+    struct hgl_rvertex *p = nv > SIZE_MAX / sizeof *p ? NULL : realloc(ctx->rverts, nv * sizeof *p);
+    if (!p) {
+        hgl_error(ctx, GL_OUT_OF_MEMORY);
+        return false;
+    }
+    ctx->rverts = p;
+    ctx->cap_rverts = nv;
+    return true;
+}
+
 /* Transform the nv vertices v (or made by src), then assemble and
  * rasterize n of them (the k-th is v[remap[k]], or v[k] with no remap; a
  * remap or a src only where hgl_draw_can_index, so only the filled
@@ -1260,15 +1276,6 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
 {
     if (n < (prim == HGL_PRIM_POINTS ? 1u : hgl_prim_is_polygon(prim) ? 3u : 2u) || !ctx->fb.color)
         return;
-    if (nv > ctx->cap_rverts) {
-        struct hgl_rvertex *p = realloc(ctx->rverts, nv * sizeof *p);
-        if (!p) {
-            hgl_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        ctx->rverts = p;
-        ctx->cap_rverts = nv;
-    }
     if (!ctx->batch_idx) {
         ctx->batch_idx = malloc(BATCH * sizeof *ctx->batch_idx);
         if (!ctx->batch_idx) {
@@ -1290,18 +1297,31 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
                            ctx->polygon_mode[0] == GL_FILL && ctx->polygon_mode[1] == GL_FILL;
     /* Without a remap no two triangles share a vertex: each chunk of them
      * is transformed by the thread that sets it up, as it does (fused),
-     * with no barrier in between, and from its own cache. */
-    if (fill_tris && pl && n / 3 >= PARALLEL_MIN_TRIS && n / 3 <= BATCH &&
-        nv >= 4 * PARALLEL_MIN_TRIS && bins_for_run(ctx)) {
+     * with no barrier in between, and from its own cache (and rverts is
+     * not used), a batch a run.  (In bands, where nothing is binned, the
+     * rest of a long draw in one run was no faster: the threads waited for
+     * each other less, but drew more slowly apart than in step.) */
+    if (fill_tris && pl && n / 3 >= PARALLEL_MIN_TRIS && nv >= 4 * PARALLEL_MIN_TRIS &&
+        (!remap || n / 3 <= BATCH) && (!remap || rverts_for(ctx, nv)) && bins_for_run(ctx)) {
         job.seq = true;
         job.fused = !remap;
-        job.ntris = n / 3;
-        choose_bands(ctx, &job);
-        hgl_pool_run(pl, transform_raster_job, &job);
+        for (size_t f = 0; f + 3 <= n; f += 3 * job.ntris) {
+            const size_t left = (n - f) / 3;
+            job.seq_first = f;
+            job.ntris = left < BATCH ? left : BATCH;
+            if (f > 0) {
+                hgl_fb_settle(&ctx->fb); /* (as flush_batch) */
+                bins_for_run(ctx);        /* (the claims of the batch before reset) */
+            }
+            choose_bands(ctx, &job);
+            hgl_pool_run(pl, transform_raster_job, &job);
+        }
         return;
     }
     if (fill_tris && !pl && !remap)
         job.fused = true; /* (the batches below transform their chunks) */
+    else if (!rverts_for(ctx, nv))
+        return;
     else if (nv >= 4 * PARALLEL_MIN_TRIS)
         hgl_pool_run(pl, transform_job, &job);
     else

@@ -813,13 +813,14 @@ static void quads(void)
 }
 
 /* n small triangles from float arrays (glDrawArrays from element first:
- * the one-step transform, and in bands the clip y and w first), x, y, z
+ * the one-step transform, and in bands the clip y and w first; a draw of
+ * more than a batch in one call), x, y, z
  * positions a few pixels apart, RGB or RGBA colors (rgba) and s, t
  * coordinates, interleaved (one stride) or each array packed; some
  * vertices behind the eye under a perspective. */
 static void array_tris(unsigned seed, int first, int n, bool rgba, bool interleaved)
 {
-    enum { NA = 3 * 3000 };
+    enum { NA = 3 * 6600 };
     static GLfloat v[NA][9], p[NA][3], c[NA][4], t[NA][2];
     unsigned s = seed;
     for (int i = first / 3; i < first / 3 + n && 3 * i + 2 < NA; i++) {
@@ -982,8 +983,8 @@ static void scene(int k)
     case 10: /* small textured triangles from float arrays, then more in
               * perspective, some behind the eye */
         glEnable(GL_TEXTURE_2D);
-        array_tris(70, 0, 2000, true, false);
-        array_tris(71, 3 * 1500, 1500, false, true); /* (from element 4500) */
+        array_tris(70, 0, 5000, true, false); /* (more than a batch) */
+        array_tris(71, 3 * 5100, 1500, false, true); /* (from element 15300) */
         glDisable(GL_TEXTURE_2D);
         glMatrixMode(GL_PROJECTION);
         glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
