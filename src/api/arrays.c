@@ -815,15 +815,19 @@ static void element_plain_tris(void *arg, const struct hgl_vertex_state *vs, siz
     const size_t cs = ca->enabled ? e->st.color : 0, ts = ta->enabled ? e->st.tex : 0;
     const char *c0 = ca->enabled ? ca->ptr : (const char *)ctx->current_color;
     const char *t0 = ta->enabled ? ta->ptr : (const char *)ctx->current_texcoord;
+    const char *p0 = pa->ptr;
+    const size_t ps = e->st.pos;
     enum { RUN = HGL_SOURCE_RUN / 3 };
     for (size_t k0 = 0; k0 < n; k0 += RUN) {
         const size_t m = n - k0 < RUN ? n - k0 : RUN;
-        for (size_t k = 0; k < 3 * m; k++) {
-            const size_t v = lo + 3 * (size_t)pick[k0 + k / 3] + k % 3;
-            const size_t i = seq ? e->first + v : source_element(e, v);
-            pos[k] = element_at(pa, e->st.pos, i);
-            col[k] = c0 + i * cs;
-            tex[k] = t0 + i * ts;
+        for (size_t k = 0; k < m; k++) {
+            const size_t v = lo + 3 * (size_t)pick[k0 + k];
+            for (size_t i = 0; i < 3; i++) {
+                const size_t el = seq ? e->first + v + i : source_element(e, v + i);
+                pos[3 * k + i] = p0 + el * ps;
+                col[3 * k + i] = c0 + el * cs;
+                tex[3 * k + i] = t0 + el * ts;
+            }
         }
         hgl_transform_plain(vs, 3 * m, pos, col, !ca->enabled || ca->size == 4, tex,
                             !ta->enabled || ta->size == 4, out + 3 * k0);
