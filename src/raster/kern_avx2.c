@@ -11,6 +11,7 @@
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
+#include <pthread.h>
 
 #define AVX2 __attribute__((target("avx2")))
 
@@ -1194,6 +1195,28 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
         o[k] = _mm256_setzero_ps();
 }
 
+/* The columns of the set bits of each eight-bit mask, in order, a byte
+ * each from the lowest (the rest 0): made once. */
+static uint64_t ftex_column_table[256];
+static pthread_once_t ftex_column_once = PTHREAD_ONCE_INIT;
+
+static void ftex_make_columns(void)
+{
+    for (unsigned m = 0; m < 256; m++) {
+        uint64_t c = 0;
+        for (unsigned i = 0, n = 0; i < 8; i++)
+            if (m >> i & 1u)
+                c |= (uint64_t)i << (8 * n++);
+        ftex_column_table[m] = c;
+    }
+}
+
+static inline const uint64_t *ftex_columns(void)
+{
+    pthread_once(&ftex_column_once, ftex_make_columns);
+    return ftex_column_table;
+}
+
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
  * lane its row's values (no row's vector left mostly empty, as rows of a
@@ -1214,17 +1237,13 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
     /* the pixels: row and column, a row's eight bytes at a time (the
      * columns of its mask from those of its two halves), padded to a whole
      * vector with the first */
-    static const uint32_t nib[16] = {0,          0,          1,          0x100,
-                                     2,          0x200,      0x201,      0x20100,
-                                     3,          0x300,      0x301,      0x30100,
-                                     0x302,      0x30200,    0x30201,    0x3020100};
     _Static_assert(HGL_TINY_W == 8, "a row's columns are eight bytes");
+    const uint64_t *const cols_of = ftex_columns();
     uint8_t pr[HGL_TINY_W * HGL_TINY_H + 8], pc[HGL_TINY_W * HGL_TINY_H + 8];
     int np = 0;
     for (int j = 0; j < b->h; j++) {
-        const unsigned m = b->pass[j], lo = m & 15u, nl = (unsigned)__builtin_popcount(lo);
-        const uint64_t cols = nib[lo] | (uint64_t)(nib[m >> 4] + 0x04040404u) << (8 * nl);
-        const uint64_t rows = (uint64_t)j * 0x0101010101010101u;
+        const unsigned m = b->pass[j];
+        const uint64_t cols = cols_of[m], rows = (uint64_t)j * 0x0101010101010101u;
         memcpy(pc + np, &cols, 8);
         memcpy(pr + np, &rows, 8);
         np += __builtin_popcount(m);
