@@ -1011,12 +1011,12 @@ static void draw_gathered(struct hgl_context *ctx, enum hgl_prim prim, size_t co
     }
     /* Without lighting, filled polygons are made as they are transformed;
      * the rest is gathered into ctx->verts.  Independent primitives without
-     * the cache go through in pieces. */
+     * the cache go through in pieces; but glDrawArrays' filled triangles
+     * made on demand whole, since no vertex of theirs is kept past the chunk
+     * it is set up in (hgl_draw_sourced: each chunk's transformed where it
+     * is set up, a batch at a time). */
     const bool source = !slot && can_source(ctx, prim);
-    /* (glDrawArrays' triangles made on demand need no pieces: no vertex
-     * is kept past its chunk, and the threads then draw them in bands in
-     * one run, hgl_draw_sourced) */
-    const bool whole = source && !indices && prim == HGL_PRIM_TRIANGLES;
+    const bool whole = source && !indices && prim == HGL_PRIM_TRIANGLES && !ctx->polygon_smooth;
     const size_t step = !slot && !whole && independent(prim) ? PIECE : count;
     const size_t piece = step < count ? step : count;
     if (!source && !verts_for(ctx, piece)) {

@@ -1318,8 +1318,11 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
         }
         return;
     }
-    if (fill_tris && !pl && !remap)
-        job.fused = true; /* (the batches below transform their chunks) */
+    if (fill_tris && !remap && (!pl || n / 3 >= PARALLEL_MIN_TRIS))
+        job.fused = true; /* (the batches below transform their chunks, and rverts
+                             is not used; with the pool, only for batches worth
+                             waking the threads for: flush_batch keeps a small
+                             one that is not fused on this thread) */
     else if (!rverts_for(ctx, nv))
         return;
     else if (nv >= 4 * PARALLEL_MIN_TRIS)

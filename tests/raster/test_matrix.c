@@ -810,15 +810,22 @@ static void test_transform_clip_colors(void **state)
  * test_texture_identity_shortcut: zeros of both signs, subnormals,
  * products beyond the float range, infinities and NaN (a texture
  * coordinate that is not finite takes the full product). */
+/* A vertex state for hgl_transform_plain: identity modelview and texture
+ * matrices, the rest 0 (mvp set by the test). */
+static void plain_state(struct hgl_vertex_state *vs)
+{
+    memset(vs, 0, sizeof *vs);
+    hgl_mat_identity(vs->modelview);
+    hgl_mat_identity(vs->texture_matrix);
+    vs->texture_identity = true;
+}
+
 static void test_transform_plain(void **state)
 {
     (void)state;
     unsigned seed = 0x9a1eu;
     struct hgl_vertex_state vs;
-    memset(&vs, 0, sizeof vs);
-    hgl_mat_identity(vs.modelview);
-    hgl_mat_identity(vs.texture_matrix);
-    vs.texture_identity = true;
+    plain_state(&vs);
     unsigned char mem[32 * 48 + 64];
     int checked = 0, full_products = 0, ran[4] = {0, 0, 0, 0};
     static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
@@ -904,10 +911,7 @@ static void test_transform_plain_yw(void **state)
     (void)state;
     unsigned seed = 0x7e11u;
     struct hgl_vertex_state vs;
-    memset(&vs, 0, sizeof vs);
-    hgl_mat_identity(vs.modelview);
-    hgl_mat_identity(vs.texture_matrix);
-    vs.texture_identity = true;
+    plain_state(&vs);
     static const char *const impls[4] = {"c", "sse2", "avx2", "avx512"};
     enum { MAXV = 40 };
     unsigned char mem[MAXV * 64 + 16];
