@@ -744,9 +744,10 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
  * 1] (g->keep NULL).  Else every vertex is made whole into out, as
  * transform_tris makes them, and the kept ones' numbers (from t0) are put
  * in keep, in order (g->keep).  (The kept ones are found through keep
- * rather than copied to the front: 0.98.  Not inline: its y and w in
- * draw_each's frame made small_tris at one thread, where it is not
- * called, take 1.06 times as long with the same instructions.) */
+ * rather than copied to the front: 0.98.  Not inline, so that its y and
+ * w stay out of draw_each's frame: inlined, small_tris at one thread,
+ * where it is not called, once took 1.06 times as long with the same
+ * instructions; paired again later, in a slower spell, it did not.) */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
