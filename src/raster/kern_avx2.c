@@ -11,7 +11,6 @@
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
-#include <pthread.h>
 
 #define AVX2 __attribute__((target("avx2")))
 
@@ -1195,27 +1194,20 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
         o[k] = _mm256_setzero_ps();
 }
 
-/* The columns of the set bits of each eight-bit mask, in order, a byte
- * each from the lowest (the rest 0): made once. */
-static uint64_t ftex_column_table[256];
-static pthread_once_t ftex_column_once = PTHREAD_ONCE_INIT;
-
-static void ftex_make_columns(void)
-{
-    for (unsigned m = 0; m < 256; m++) {
-        uint64_t c = 0;
-        for (unsigned i = 0, n = 0; i < 8; i++)
-            if (m >> i & 1u)
-                c |= (uint64_t)i << (8 * n++);
-        ftex_column_table[m] = c;
-    }
-}
-
-static inline const uint64_t *ftex_columns(void)
-{
-    pthread_once(&ftex_column_once, ftex_make_columns);
-    return ftex_column_table;
-}
+/* The columns of the set bits of each eight-bit mask m, in order, a byte
+ * each from the lowest (the rest 0): column i, where bit i is set, in the
+ * byte numbered by the count of m's bits below it.  A table of constant
+ * expressions, so that nothing is made at run time. */
+#define FTEX_BITS_BELOW(m, i) (__builtin_popcount((unsigned)(m) & ((1u << (i)) - 1u)))
+#define FTEX_COL(m, i) ((m) >> (i) & 1u ? (uint64_t)(i) << (8 * FTEX_BITS_BELOW(m, i)) : 0u)
+#define FTEX_COLS(m)                                                                               \
+    (FTEX_COL(m, 0) | FTEX_COL(m, 1) | FTEX_COL(m, 2) | FTEX_COL(m, 3) | FTEX_COL(m, 4) |          \
+     FTEX_COL(m, 5) | FTEX_COL(m, 6) | FTEX_COL(m, 7))
+#define FTEX_COLS4(m) FTEX_COLS(m), FTEX_COLS((m) + 1), FTEX_COLS((m) + 2), FTEX_COLS((m) + 3)
+#define FTEX_COLS16(m) FTEX_COLS4(m), FTEX_COLS4((m) + 4), FTEX_COLS4((m) + 8), FTEX_COLS4((m) + 12)
+#define FTEX_COLS64(m) FTEX_COLS16(m), FTEX_COLS16((m) + 16), FTEX_COLS16((m) + 32), FTEX_COLS16((m) + 48)
+static const uint64_t ftex_columns[256] = {FTEX_COLS64(0u), FTEX_COLS64(64u), FTEX_COLS64(128u),
+                                           FTEX_COLS64(192u)};
 
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
@@ -1238,12 +1230,11 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
      * columns of its mask from those of its two halves), padded to a whole
      * vector with the first */
     _Static_assert(HGL_TINY_W == 8, "a row's columns are eight bytes");
-    const uint64_t *const cols_of = ftex_columns();
     uint8_t pr[HGL_TINY_W * HGL_TINY_H + 8], pc[HGL_TINY_W * HGL_TINY_H + 8];
     int np = 0;
     for (int j = 0; j < b->h; j++) {
         const unsigned m = b->pass[j];
-        const uint64_t cols = cols_of[m], rows = (uint64_t)j * 0x0101010101010101u;
+        const uint64_t cols = ftex_columns[m], rows = (uint64_t)j * 0x0101010101010101u;
         memcpy(pc + np, &cols, 8);
         memcpy(pr + np, &rows, 8);
         np += __builtin_popcount(m);
