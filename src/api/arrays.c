@@ -761,6 +761,30 @@ static inline size_t source_element(const struct element_source *e, size_t k)
     return e->elem ? e->elem[k] : draw_element(e->indices, e->itype, e->first, k);
 }
 
+/* Where a plain draw's attributes are (plain_arrays): element i's
+ * position at p + i ps, color at c + i cs and texture coordinates at t +
+ * i ts, a disabled array's current value with stride 0; color4 and tex4
+ * as hgl_transform_plain reads them. */
+struct plain_layout {
+    const char *p, *c, *t;
+    size_t ps, cs, ts;
+    bool color4, tex4;
+};
+
+static struct plain_layout plain_layout_of(const struct element_source *e)
+{
+    const struct hgl_context *ctx = e->ctx;
+    const struct hgl_array *ca = &ctx->color_array, *ta = &ctx->texcoord_array;
+    return (struct plain_layout){ctx->vertex_array.ptr,
+                                 ca->enabled ? ca->ptr : (const void *)ctx->current_color,
+                                 ta->enabled ? ta->ptr : (const void *)ctx->current_texcoord,
+                                 e->st.pos,
+                                 ca->enabled ? e->st.color : 0,
+                                 ta->enabled ? e->st.tex : 0,
+                                 !ca->enabled || ca->size == 4,
+                                 !ta->enabled || ta->size == 4};
+}
+
 /* element_vertices transformed (hgl_plain_source's run), for arrays that
  * are plain (plain_arrays): each element's position, color and texture
  * coordinates read where they are, or the current color and texture
@@ -769,35 +793,28 @@ static void element_plain(void *arg, const struct hgl_vertex_state *vs, size_t l
                           struct hgl_rvertex *out)
 {
     const struct element_source *e = arg;
-    const struct hgl_context *ctx = e->ctx;
-    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
-                           *ta = &ctx->texcoord_array;
+    const struct plain_layout a = plain_layout_of(e);
     const size_t n = hi - lo;
     const void *pos[HGL_SOURCE_RUN], *col[HGL_SOURCE_RUN], *tex[HGL_SOURCE_RUN];
     if (!e->elem && !e->indices) {
         /* glDrawArrays: elements first + lo on, each array's a stride
-         * after the one before (a disabled one's current value: stride 0),
-         * in a loop with no choice in it */
+         * after the one before, in a loop with no choice in it */
         const size_t i0 = e->first + lo;
-        const char *p = element_at(pa, e->st.pos, i0);
-        const char *c = ca->enabled ? element_at(ca, e->st.color, i0) : (const char *)ctx->current_color;
-        const char *t = ta->enabled ? element_at(ta, e->st.tex, i0) : (const char *)ctx->current_texcoord;
-        const size_t ps = e->st.pos, cs = ca->enabled ? e->st.color : 0, ts = ta->enabled ? e->st.tex : 0;
+        const char *p = a.p + i0 * a.ps, *c = a.c + i0 * a.cs, *t = a.t + i0 * a.ts;
         for (size_t k = 0; k < n; k++) {
-            pos[k] = p + k * ps;
-            col[k] = c + k * cs;
-            tex[k] = t + k * ts;
+            pos[k] = p + k * a.ps;
+            col[k] = c + k * a.cs;
+            tex[k] = t + k * a.ts;
         }
     } else {
         for (size_t k = 0; k < n; k++) {
             const size_t i = source_element(e, lo + k);
-            pos[k] = element_at(pa, e->st.pos, i);
-            col[k] = ca->enabled ? element_at(ca, e->st.color, i) : ctx->current_color;
-            tex[k] = ta->enabled ? element_at(ta, e->st.tex, i) : ctx->current_texcoord;
+            pos[k] = a.p + i * a.ps;
+            col[k] = a.c + i * a.cs;
+            tex[k] = a.t + i * a.ts;
         }
     }
-    hgl_transform_plain(vs, n, pos, col, !ca->enabled || ca->size == 4, tex,
-                        !ta->enabled || ta->size == 4, out);
+    hgl_transform_plain(vs, n, pos, col, a.color4, tex, a.tex4, out);
 }
 
 /* element_plain of some triangles of independent ones (hgl_plain_source's
@@ -807,16 +824,9 @@ static void element_plain_tris(void *arg, const struct hgl_vertex_state *vs, siz
                                const uint8_t *pick, size_t n, struct hgl_rvertex *out)
 {
     const struct element_source *e = arg;
-    const struct hgl_context *ctx = e->ctx;
-    const struct hgl_array *pa = &ctx->vertex_array, *ca = &ctx->color_array,
-                           *ta = &ctx->texcoord_array;
+    const struct plain_layout a = plain_layout_of(e);
     const void *pos[HGL_SOURCE_RUN], *col[HGL_SOURCE_RUN], *tex[HGL_SOURCE_RUN];
     const bool seq = !e->elem && !e->indices;
-    const size_t cs = ca->enabled ? e->st.color : 0, ts = ta->enabled ? e->st.tex : 0;
-    const char *c0 = ca->enabled ? ca->ptr : (const char *)ctx->current_color;
-    const char *t0 = ta->enabled ? ta->ptr : (const char *)ctx->current_texcoord;
-    const char *p0 = pa->ptr;
-    const size_t ps = e->st.pos;
     enum { RUN = HGL_SOURCE_RUN / 3 };
     for (size_t k0 = 0; k0 < n; k0 += RUN) {
         const size_t m = n - k0 < RUN ? n - k0 : RUN;
@@ -824,13 +834,12 @@ static void element_plain_tris(void *arg, const struct hgl_vertex_state *vs, siz
             const size_t v = lo + 3 * (size_t)pick[k0 + k];
             for (size_t i = 0; i < 3; i++) {
                 const size_t el = seq ? e->first + v + i : source_element(e, v + i);
-                pos[3 * k + i] = p0 + el * ps;
-                col[3 * k + i] = c0 + el * cs;
-                tex[3 * k + i] = t0 + el * ts;
+                pos[3 * k + i] = a.p + el * a.ps;
+                col[3 * k + i] = a.c + el * a.cs;
+                tex[3 * k + i] = a.t + el * a.ts;
             }
         }
-        hgl_transform_plain(vs, 3 * m, pos, col, !ca->enabled || ca->size == 4, tex,
-                            !ta->enabled || ta->size == 4, out + 3 * k0);
+        hgl_transform_plain(vs, 3 * m, pos, col, a.color4, tex, a.tex4, out + 3 * k0);
     }
 }
 

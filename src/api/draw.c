@@ -1303,7 +1303,9 @@ static void draw_transformed(struct hgl_context *ctx, enum hgl_prim prim,
      * rest of a long draw in one run was no faster: the threads waited for
      * each other less, but drew more slowly apart than in step.) */
     if (fill_tris && pl && n / 3 >= PARALLEL_MIN_TRIS && nv >= 4 * PARALLEL_MIN_TRIS &&
-        (!remap || n / 3 <= BATCH) && (!remap || rverts_for(ctx, nv)) && bins_for_run(ctx)) {
+        (!remap || n / 3 <= BATCH) && bins_for_run(ctx)) {
+        if (remap && !rverts_for(ctx, nv))
+            return;
         job.seq = true;
         job.fused = !remap;
         for (size_t f = 0; f + 3 <= n; f += 3 * job.ntris) {

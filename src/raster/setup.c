@@ -632,23 +632,6 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
         blinn_quad_avx2(st, tri, n > 4 ? 4 : n, q);
 }
 
-size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
-                     int b0, int b1, uint8_t *keep)
-{
-    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
-    if (hgl_box_quad_ok())
-        return band_keep_avx2(st, v, n, lo, hi, keep);
-    return band_keep_c(st, v, 0, n, lo, hi, 0, keep);
-}
-
-size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
-                        const float *const w[3], size_t n, int b0, int b1, uint8_t *keep)
-{
-    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
-    if (hgl_box_quad_ok())
-        return band_keep_yw_avx2(st, y, w, n, lo, hi, keep);
-    return band_keep_yw_c(st, y, w, 0, n, lo, hi, 0, keep);
-}
 #else
 bool hgl_box_quad_ok(void)
 {
@@ -663,19 +646,29 @@ void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex 
     (void)n;
     q->decided = q->drawn = q->edges = q->finished = 0; /* (every lane to hgl_setup_box) */
 }
+#endif
 
 size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex *v, size_t n,
                      int b0, int b1, uint8_t *keep)
 {
-    return band_keep_c(st, v, 0, n, (double)b0 - BAND_MARGIN, (double)b1 + BAND_MARGIN, 0, keep);
+    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+    if (hgl_box_quad_ok())
+        return band_keep_avx2(st, v, n, lo, hi, keep);
+#endif
+    return band_keep_c(st, v, 0, n, lo, hi, 0, keep);
 }
 
 size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
                         const float *const w[3], size_t n, int b0, int b1, uint8_t *keep)
 {
-    return band_keep_yw_c(st, y, w, 0, n, (double)b0 - BAND_MARGIN, (double)b1 + BAND_MARGIN, 0, keep);
-}
+    const double lo = (double)b0 - BAND_MARGIN, hi = (double)b1 + BAND_MARGIN;
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+    if (hgl_box_quad_ok())
+        return band_keep_yw_avx2(st, y, w, n, lo, hi, keep);
 #endif
+    return band_keep_yw_c(st, y, w, 0, n, lo, hi, 0, keep);
+}
 
 /* A drawn lane of q: its folded vertices and box into tri. */
 static void quad_lane(const struct hgl_box_quad *q, int lane, struct hgl_tri_setup *tri)
