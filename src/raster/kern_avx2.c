@@ -13,6 +13,7 @@
 #include <immintrin.h>
 
 #define AVX2 __attribute__((target("avx2")))
+#define AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq")))
 
 /* Four 64-bit lane masks as four 32-bit lane masks. */
 AVX2 static inline __m128i mask32(__m256d m)
@@ -425,13 +426,26 @@ AVX2 __attribute__((always_inline)) static inline void ftex_weigh(const __m256i 
     }
 }
 
+/* Eight lanes' texel pairs, lanes 0 .. 3 in a and 4 .. 7 in b (a lane's
+ * column i0 in its low half, i0 + 1 in its high half), as the eight first
+ * texels (*lo) and the eight second (*hi). */
+AVX2 __attribute__((always_inline)) static inline void ftex_pairs_split(__m256i a, __m256i b, __m256i *lo,
+                                                                       __m256i *hi)
+{
+    const __m256 fa = _mm256_castsi256_ps(a), fb = _mm256_castsi256_ps(b);
+    *lo = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(fa, fb, 0x88)), 0xD8);
+    *hi = _mm256_permute4x64_epi64(_mm256_castps_si256(_mm256_shuffle_ps(fa, fb, 0xDD)), 0xD8);
+}
+
 /* The four texels of GL_LINEAR for eight pixels at the lattice L.
  * Where all eight lanes are pixels to draw (full), share one row j0 and
  * have their columns within eight texels of each other, away from the
  * level's right edge, as along a row of a magnified or nearly one-to-one
  * texture: from two loads of nine texels per row and a permutation each.
  * Else gathered (and at once for a vector not full: a short span, where
- * the test would cost more than it saves). */
+ * the test would cost more than it saves): where no lane's column i0 is
+ * the level's last (whose neighbour wraps to column 0), a row's two
+ * texels as one 64-bit element, half as many elements to gather. */
 AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full,
                                      const struct ftex_lattice *L, __m256i g[4])
 {
@@ -454,6 +468,16 @@ AVX2 static inline void ftex_texels4(const struct hgl_teximage *im, bool full,
     }
     __m256i at[4];
     ftex_lattice_at(im, L, at);
+    const __m256i mw = _mm256_set1_epi32(im->width - 1);
+    if (_mm256_testz_si256(_mm256_cmpeq_epi32(_mm256_and_si256(L->i0, mw), mw), _mm256_set1_epi32(-1))) {
+        const long long *t64 = (const long long *)(const void *)tx;
+        for (int r = 0; r < 2; r++) {
+            const __m256i a = _mm256_i32gather_epi64(t64, _mm256_castsi256_si128(at[2 * r]), 4);
+            const __m256i b = _mm256_i32gather_epi64(t64, _mm256_extracti128_si256(at[2 * r], 1), 4);
+            ftex_pairs_split(a, b, &g[2 * r], &g[2 * r + 1]);
+        }
+        return;
+    }
     for (int k = 0; k < 4; k++)
         g[k] = _mm256_i32gather_epi32(tx, at[k], 4);
 }
@@ -980,8 +1004,20 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
     ftex_lattice_v(W, H, mh, s, t, &L);
     __m256i at[4], g[4];
     ftex_lattice_at_v(&L, mw, mh, sh, at);
-    for (int k = 0; k < 4; k++)
-        g[k] = ftex_gather_lanes(base, rel, at[k]);
+    if (_mm256_testz_si256(_mm256_cmpeq_epi32(_mm256_and_si256(L.i0, mw), mw), _mm256_set1_epi32(-1))) {
+        /* (as ftex_texels4: a row's two texels in one element) */
+        const long long *b64 = (const long long *)(const void *)base;
+        for (int r = 0; r < 2; r++) {
+            const __m128i lo = _mm256_castsi256_si128(at[2 * r]), hi = _mm256_extracti128_si256(at[2 * r], 1);
+            const __m256i a0 = _mm256_add_epi64(rel[0], _mm256_slli_epi64(_mm256_cvtepu32_epi64(lo), 2));
+            const __m256i a1 = _mm256_add_epi64(rel[1], _mm256_slli_epi64(_mm256_cvtepu32_epi64(hi), 2));
+            ftex_pairs_split(_mm256_i64gather_epi64(b64, a0, 1), _mm256_i64gather_epi64(b64, a1, 1), &g[2 * r],
+                             &g[2 * r + 1]);
+        }
+    } else {
+        for (int k = 0; k < 4; k++)
+            g[k] = ftex_gather_lanes(base, rel, at[k]);
+    }
     ftex_weigh(g, L.w, out);
 }
 
@@ -1088,22 +1124,38 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
     }
 }
 
+/* The held pixels textured sixteen at a time (the avx512 set's queue). */
+AVX512 static void ftex_held16(struct hgl_ftex_queue *q, unsigned am);
+
+/* The pixels q holds, textured and written, by a queue of vectors of
+ * lanes (8 or 16) pixels. */
+AVX2 __attribute__((always_inline)) static inline void ftex_flush_lanes(struct hgl_ftex_queue *q,
+                                                                       const int lanes)
+{
+    if (q->n > 0) {
+        if (lanes == 16)
+            ftex_held16(q, (1u << q->n) - 1u);
+        else
+            ftex_held(q, (1 << q->n) - 1);
+    }
+    q->n = 0;
+}
+
 /* hgl_kernels.ftex_flush. */
 AVX2 static void ftex_flush_avx2(struct hgl_ftex_queue *q)
 {
-    if (q->n > 0)
-        ftex_held(q, (1 << q->n) - 1);
-    q->n = 0;
+    ftex_flush_lanes(q, 8);
 }
 
 /* q ready for pixels of f's sampler and environment into color (stride
  * pixels a row): the pixels held for others written first. */
-AVX2 static void ftex_queue_for(struct hgl_ftex_queue *q, const struct hgl_ftex_args *f,
-                                uint8_t *color, size_t stride)
+AVX2 __attribute__((always_inline)) static inline void
+ftex_queue_for(struct hgl_ftex_queue *q, const struct hgl_ftex_args *f, uint8_t *color,
+               size_t stride, const int lanes)
 {
     if (q->sm == f->sm && q->replace == f->replace && q->color == color && q->stride == stride)
         return;
-    ftex_flush_avx2(q);
+    ftex_flush_lanes(q, lanes);
     const struct hgl_sampler *sm = f->sm;
     q->sm = sm;
     q->replace = f->replace;
@@ -1123,11 +1175,13 @@ AVX2 static void ftex_queue_for(struct hgl_ftex_queue *q, const struct hgl_ftex_
     }
 }
 
-/* Pixels to hold: the cnt lanes of s, t, l, cf at places at; eight at a
- * time textured from the first held. */
-AVX2 static inline void ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l,
-                                  const __m256 cf[4], __m256i at)
+/* Pixels to hold: the cnt lanes of s, t, l, cf at places at; lanes (8 or
+ * 16) at a time textured from the first held. */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l, const __m256 cf[4],
+          __m256i at, const int lanes)
 {
+    _Static_assert(HGL_FTEX_HELD >= 16 + 8, "fifteen held and eight more");
     const int n = q->n;
     _mm256_storeu_ps(q->s + n, s);
     _mm256_storeu_ps(q->t + n, t);
@@ -1136,16 +1190,20 @@ AVX2 static inline void ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, _
         _mm256_storeu_ps(q->cf[k] + n, cf[k]);
     _mm256_storeu_si256((__m256i *)(void *)(q->at + n), at);
     q->n = n + cnt;
-    if (q->n < 8)
+    if (q->n < lanes)
         return;
-    ftex_held(q, 0xff);
-    q->n -= 8; /* (fewer than 8 left: moved to the front) */
-    _mm256_storeu_ps(q->s, _mm256_loadu_ps(q->s + 8));
-    _mm256_storeu_ps(q->t, _mm256_loadu_ps(q->t + 8));
-    _mm256_storeu_ps(q->lam, _mm256_loadu_ps(q->lam + 8));
+    if (lanes == 16)
+        ftex_held16(q, 0xffffu);
+    else
+        ftex_held(q, 0xff);
+    q->n -= lanes; /* (fewer than 8 left: moved to the front) */
+    _mm256_storeu_ps(q->s, _mm256_loadu_ps(q->s + lanes));
+    _mm256_storeu_ps(q->t, _mm256_loadu_ps(q->t + lanes));
+    _mm256_storeu_ps(q->lam, _mm256_loadu_ps(q->lam + lanes));
     for (int k = 0; k < 4; k++)
-        _mm256_storeu_ps(q->cf[k], _mm256_loadu_ps(q->cf[k] + 8));
-    _mm256_storeu_si256((__m256i *)(void *)q->at, _mm256_loadu_si256((const __m256i *)(const void *)(q->at + 8)));
+        _mm256_storeu_ps(q->cf[k], _mm256_loadu_ps(q->cf[k] + lanes));
+    _mm256_storeu_si256((__m256i *)(void *)q->at,
+                        _mm256_loadu_si256((const __m256i *)(const void *)(q->at + lanes)));
 }
 
 /* ftex_box_rows4 of an affine triangle (f->affine): the constant values
@@ -1216,13 +1274,14 @@ static const uint64_t ftex_columns[256] = {FTEX_COLS64(0u), FTEX_COLS64(64u), FT
  * level of detail and color held there (ftex_hold) to be textured with
  * other boxes' pixels.  A box across two groups goes row by row, after the
  * queue's pixels. */
-AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
-                               size_t stride, struct hgl_ftex_queue *q)
+AVX2 __attribute__((always_inline)) static inline void
+ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color, size_t stride,
+               struct hgl_ftex_queue *q, const int lanes)
 {
     const int base = b->x0 & ~(HGL_CHUNK - 1);
     if (((b->x0 + b->w - 1) & ~(HGL_CHUNK - 1)) != base) {
         if (q)
-            ftex_flush_avx2(q); /* (what came before is written before) */
+            ftex_flush_lanes(q, lanes); /* (what came before is written before) */
         hgl_ftex_rows(ftex_avx2, f, b, color, stride);
         return;
     }
@@ -1269,7 +1328,7 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
             rv[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(lo[k]), b->h > 4 ? hi[k] : lo[k], 1);
     }
     if (q)
-        ftex_queue_for(q, f, color, stride);
+        ftex_queue_for(q, f, color, stride, lanes);
     static const uint8_t ones[8] = {1, 1, 1, 1, 1, 1, 1, 1};
     for (int i = 0; i < np; i += 8) {
         const int cnt = np - i < 8 ? np - i : 8;
@@ -1303,7 +1362,7 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
             const __m256i at = _mm256_add_epi32(
                 _mm256_mullo_epi32(_mm256_add_epi32(row, _mm256_set1_epi32(b->y0)), _mm256_set1_epi32((int)stride)),
                 _mm256_add_epi32(col, _mm256_set1_epi32(b->x0)));
-            ftex_hold(q, cnt, ss, tt, l, cf, at);
+            ftex_hold(q, cnt, ss, tt, l, cf, at, lanes);
             continue;
         }
         uint8_t cv[8];
@@ -1334,6 +1393,12 @@ AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_bo
         for (int k = 0; k < cnt; k++)
             memcpy(color + 4 * ((size_t)(b->y0 + pr[i + k]) * stride + (size_t)(b->x0 + pc[i + k])), &out[k], 4);
     }
+}
+
+AVX2 static void ftex_box_avx2(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
+                               size_t stride, struct hgl_ftex_queue *q)
+{
+    ftex_box_lanes(f, b, color, stride, q, 8);
 }
 
 /* --- the small box's stages (kernels.h, hgl_tiny_args): a row of up to
@@ -1482,8 +1547,6 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
  * loads and stores), the same operations lane by lane as tiny_halves's;
  * smooth boxes take tiny_halves */
 
-#define AVX512 __attribute__((target("avx2,avx512f,avx512vl,avx512dq")))
-
 AVX512 __attribute__((always_inline)) static inline bool
 tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                  const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass)
@@ -1547,17 +1610,15 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
     return true;
 }
 
-/* The stage, and then zmm16 to zmm31 zeroed: the compiler uses them, and
- * the vzeroupper it puts at the end clears only the upper halves of the
- * first sixteen, so that the SSE code the caller runs next paid for their
- * dirty upper halves: with them zeroed small_tris took 0.92 to 0.97 of the
- * time at one thread, 0.98 at two, and the caller's share of the samples
- * went from 7.3% to 4.7%. */
-AVX512 static bool tiny_avx512(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
-                               uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
-                               size_t stride, unsigned *pass)
+/* zmm16 to zmm31 zeroed, at the end of each function of the avx512 set:
+ * the compiler uses them, and the vzeroupper it puts at the end clears
+ * only the upper halves of the first sixteen, so that the SSE code the
+ * caller runs next paid for their dirty upper halves (in the small box's
+ * stage: small_tris took 0.92 to 0.97 of the time at one thread with them
+ * zeroed, 0.98 at two, and the caller's share of the samples went from
+ * 7.3% to 4.7%). */
+AVX512 __attribute__((always_inline)) static inline void zmm_high_zero(void)
 {
-    const bool r = tiny_avx512_body(b, d, zbuf, c, rgba, stride, pass);
 #if defined(__x86_64__)
     __asm__ volatile("vpxord %%zmm16, %%zmm16, %%zmm16\n\tvpxord %%zmm17, %%zmm17, %%zmm17\n\t"
                      "vpxord %%zmm18, %%zmm18, %%zmm18\n\tvpxord %%zmm19, %%zmm19, %%zmm19\n\t"
@@ -1570,7 +1631,217 @@ AVX512 static bool tiny_avx512(const struct hgl_tiny_args *b, const struct hgl_d
                      ::: "xmm16", "xmm17", "xmm18", "xmm19", "xmm20", "xmm21", "xmm22", "xmm23",
                        "xmm24", "xmm25", "xmm26", "xmm27", "xmm28", "xmm29", "xmm30", "xmm31");
 #endif
+}
+
+AVX512 static bool tiny_avx512(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
+                               uint32_t *zbuf, const struct hgl_color_args *c, uint8_t *rgba,
+                               size_t stride, unsigned *pass)
+{
+    const bool r = tiny_avx512_body(b, d, zbuf, c, rgba, stride, pass);
+    zmm_high_zero();
     return r;
+}
+
+/* --- the held pixels of the avx512 set, sixteen a vector: ftex_held's
+ * operations lane by lane (the levels' values from the queue's tables,
+ * each lane its own level), so the same bits */
+
+/* The texels at offsets at (texels) of each lane's level, whose byte
+ * offsets from base are rel[0] (lanes 0 .. 7) and rel[1] (8 .. 15). */
+AVX512 __attribute__((always_inline)) static inline __m512i
+ftex_gather16(const int *base, const __m512i rel[2], __m512i at, __mmask16 am)
+{
+    const __m512i a0 = _mm512_add_epi64(rel[0], _mm512_slli_epi64(_mm512_cvtepu32_epi64(_mm512_castsi512_si256(at)), 2));
+    const __m512i a1 = _mm512_add_epi64(rel[1], _mm512_slli_epi64(_mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64(at, 1)), 2));
+    const __m256i z = _mm256_setzero_si256();
+    const __m256i g0 = _mm512_mask_i64gather_epi32(z, (__mmask8)am, a0, base, 1);
+    const __m256i g1 = _mm512_mask_i64gather_epi32(z, (__mmask8)(am >> 8), a1, base, 1);
+    return _mm512_inserti64x4(_mm512_castsi256_si512(g0), g1, 1);
+}
+
+/* ftex_channels of sixteen texels. */
+AVX512 __attribute__((always_inline)) static inline void ftex_channels16(__m512i g, __m512 out[4])
+{
+    for (int k = 0; k < 4; k++)
+        out[k] = _mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(g, 8 * k), _mm512_set1_epi32(0xff)));
+}
+
+/* ftex_sample_lanes for sixteen lanes, each in level base + li (the active
+ * lanes am in 0 .. q->nlev - 1). */
+AVX512 __attribute__((always_inline)) static inline void
+ftex_sample16(const struct hgl_ftex_queue *q, bool lin, __m512i li, __m512 s, __m512 t, __mmask16 am,
+              __m512 out[4])
+{
+    li = _mm512_and_si512(li, _mm512_set1_epi32(7)); /* (the tables' eight: an inactive lane's any) */
+    const __m512 W = _mm512_permutexvar_ps(li, _mm512_castps256_ps512(_mm256_loadu_ps(q->lfw)));
+    const __m512 H = _mm512_permutexvar_ps(li, _mm512_castps256_ps512(_mm256_loadu_ps(q->lfh)));
+    const __m512i mw = _mm512_permutexvar_epi32(li, _mm512_castsi256_si512(_mm256_loadu_si256((const __m256i *)(const void *)q->lmw)));
+    const __m512i mh = _mm512_permutexvar_epi32(li, _mm512_castsi256_si512(_mm256_loadu_si256((const __m256i *)(const void *)q->lmh)));
+    const __m512i sh = _mm512_permutexvar_epi32(li, _mm512_castsi256_si512(_mm256_loadu_si256((const __m256i *)(const void *)q->lsh)));
+    const __m512i P = _mm512_loadu_si512((const void *)q->lrel);
+    const __m512i rel[2] = {_mm512_permutexvar_epi64(_mm512_cvtepi32_epi64(_mm512_castsi512_si256(li)), P),
+                            _mm512_permutexvar_epi64(_mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(li, 1)), P)};
+    const int *base = (const int *)(const void *)q->sm->level[q->sm->base_level].texels;
+    const __m512 u = _mm512_mul_ps(_mm512_sub_ps(s, _mm512_floor_ps(s)), W);
+    const __m512 v = _mm512_mul_ps(_mm512_sub_ps(t, _mm512_floor_ps(t)), H);
+    if (!lin) {
+        const __m512i x = _mm512_and_si512(_mm512_cvttps_epi32(_mm512_floor_ps(u)), mw);
+        const __m512i y = _mm512_and_si512(_mm512_cvttps_epi32(_mm512_floor_ps(v)), mh);
+        ftex_channels16(ftex_gather16(base, rel, _mm512_add_epi32(_mm512_sllv_epi32(y, sh), x), am), out);
+        return;
+    }
+    /* ftex_lattice_v and ftex_lattice_at_v */
+    const __m512 half = _mm512_set1_ps(0.5f), one = _mm512_set1_ps(1.0f);
+    const __m512 a = _mm512_sub_ps(u, half), b = _mm512_sub_ps(v, half);
+    const __m512 fa = _mm512_floor_ps(a), fb = _mm512_floor_ps(b);
+    const __m512i i0 = _mm512_cvttps_epi32(fa), j0 = _mm512_cvttps_epi32(fb);
+    const __m512 al = _mm512_sub_ps(a, fa), be = _mm512_sub_ps(b, fb);
+    const __m512 nal = _mm512_sub_ps(one, al), nbe = _mm512_sub_ps(one, be);
+    const __m512 w[4] = {_mm512_mul_ps(nal, nbe), _mm512_mul_ps(al, nbe), _mm512_mul_ps(nal, be),
+                         _mm512_mul_ps(al, be)};
+    const __m512i ione = _mm512_set1_epi32(1);
+    const __m512i x0 = _mm512_and_si512(i0, mw);
+    const __m512i y0 = _mm512_sllv_epi32(_mm512_and_si512(j0, mh), sh);
+    const __m512i y1 = _mm512_sllv_epi32(_mm512_and_si512(_mm512_add_epi32(j0, ione), mh), sh);
+    __m512i g[4];
+    if (!(_mm512_cmpeq_epi32_mask(x0, mw) & am)) {
+        /* no lane at its level's last column: each row's two texels in one
+         * 64-bit load, gathered */
+        const long long *b64 = (const long long *)(const void *)base;
+        const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+        const __m512i odd = _mm512_add_epi32(even, ione);
+        const __m512i rows[2] = {_mm512_add_epi32(y0, x0), _mm512_add_epi32(y1, x0)};
+        for (int r = 0; r < 2; r++) {
+            const __m512i a0 = _mm512_add_epi64(rel[0], _mm512_slli_epi64(_mm512_cvtepu32_epi64(_mm512_castsi512_si256(rows[r])), 2));
+            const __m512i a1 = _mm512_add_epi64(rel[1], _mm512_slli_epi64(_mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64(rows[r], 1)), 2));
+            const __m512i z = _mm512_setzero_si512();
+            const __m512i p0 = _mm512_mask_i64gather_epi64(z, (__mmask8)am, a0, b64, 1);
+            const __m512i p1 = _mm512_mask_i64gather_epi64(z, (__mmask8)(am >> 8), a1, b64, 1);
+            g[2 * r] = _mm512_permutex2var_epi32(p0, even, p1);
+            g[2 * r + 1] = _mm512_permutex2var_epi32(p0, odd, p1);
+        }
+    } else {
+        const __m512i x1 = _mm512_and_si512(_mm512_add_epi32(i0, ione), mw);
+        g[0] = ftex_gather16(base, rel, _mm512_add_epi32(y0, x0), am);
+        g[1] = ftex_gather16(base, rel, _mm512_add_epi32(y0, x1), am);
+        g[2] = ftex_gather16(base, rel, _mm512_add_epi32(y1, x0), am);
+        g[3] = ftex_gather16(base, rel, _mm512_add_epi32(y1, x1), am);
+    }
+    /* ftex_weigh */
+    const __m512i m8 = _mm512_set1_epi32(0xff);
+    for (int k = 0; k < 4; k++) {
+        __m512 sum = _mm512_setzero_ps();
+        for (int n = 0; n < 4; n++) {
+            const __m512 tx = _mm512_cvtepi32_ps(_mm512_and_si512(_mm512_srli_epi32(g[n], 8 * k), m8));
+            const __m512 wt = _mm512_mul_ps(w[n], tx);
+            sum = n ? _mm512_add_ps(sum, wt) : wt;
+        }
+        out[k] = sum;
+    }
+}
+
+/* ftex_held for the held pixels 0 .. 15 of q whose lanes are set in am. */
+AVX512 __attribute__((noinline)) static void ftex_held16(struct hgl_ftex_queue *q, unsigned am)
+{
+    const struct hgl_sampler *sm = q->sm;
+    const __m512 s = _mm512_loadu_ps(q->s), t = _mm512_loadu_ps(q->t), l = _mm512_loadu_ps(q->lam);
+    const __m512 zero = _mm512_setzero_ps();
+    const int b = sm->base_level, qd = sm->max_level;
+    const __mmask16 minify = _mm512_cmp_ps_mask(l, _mm512_set1_ps(q->cmag), _CMP_GT_OQ);
+    const __m512i vb = _mm512_set1_epi32(b), vqd = _mm512_set1_epi32(qd);
+    __m512i la = vb, lb = vb;
+    __m512 fr = zero;
+    bool linmin;
+    switch (sm->min_filter) {
+    case HGL_FILTER_NEAREST:
+    case HGL_FILTER_LINEAR:
+        linmin = sm->min_filter == HGL_FILTER_LINEAR;
+        break;
+    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
+    case HGL_FILTER_LINEAR_MIPMAP_NEAREST: {
+        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+        const __m512i dc = _mm512_add_epi32(
+            _mm512_cvttps_epi32(_mm512_ceil_ps(_mm512_sub_ps(l, _mm512_set1_ps(0.5f)))), vb);
+        const __mmask16 within = _mm512_cmp_ps_mask(l, _mm512_set1_ps((float)(qd - b) + 0.5f), _CMP_LE_OQ);
+        la = lb = _mm512_mask_mov_epi32(vqd, within, dc);
+        break;
+    }
+    default: {
+        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+        const __mmask16 last = _mm512_cmp_ps_mask(l, _mm512_set1_ps((float)(qd - b)), _CMP_GE_OQ);
+        const __m512 fl = _mm512_floor_ps(l);
+        const __m512i d = _mm512_add_epi32(_mm512_cvttps_epi32(fl), vb);
+        la = _mm512_mask_mov_epi32(d, last, vqd);
+        lb = _mm512_mask_mov_epi32(_mm512_add_epi32(d, _mm512_set1_epi32(1)), last, vqd);
+        fr = _mm512_maskz_sub_ps((__mmask16)~last, l, fl);
+        break;
+    }
+    }
+    la = _mm512_mask_mov_epi32(vb, minify, la);
+    lb = _mm512_mask_mov_epi32(vb, minify, lb);
+    fr = _mm512_maskz_mov_ps(minify, fr);
+    const bool linmag = sm->mag_filter == HGL_FILTER_LINEAR;
+    const unsigned mn = minify & am;
+    const __m512i ia = _mm512_sub_epi32(la, vb), ib = _mm512_sub_epi32(lb, vb);
+    const __m512i top = _mm512_set1_epi32(q->nlev - 1);
+    const unsigned far = (_mm512_cmpgt_epi32_mask(ia, top) | _mm512_cmpgt_epi32_mask(ib, top)) & am;
+    if (far || (mn && mn != am && linmag != linmin)) {
+        /* (as ftex_held: one by one) */
+        const struct hgl_ftex_chunk c = {.cmag = q->cmag};
+        for (unsigned m = am; m; m &= m - 1) {
+            const int j = __builtin_ctz(m);
+            float A[4];
+            const float col[4] = {q->cf[0][j], q->cf[1][j], q->cf[2][j], q->cf[3][j]};
+            hgl_ftex_texel(sm, &c, q->lam[j], q->s[j], q->t[j], A);
+            hgl_ftex_env(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
+        }
+        zmm_high_zero();
+        return;
+    }
+    const bool lin = mn ? linmin : linmag;
+    __m512 T[4];
+    ftex_sample16(q, lin, ia, s, t, (__mmask16)am, T);
+    if ((_mm512_cmpeq_epi32_mask(la, lb) & am) != am) { /* (a lane of one level has fraction 0) */
+        __m512 U[4];
+        ftex_sample16(q, lin, ib, s, t, (__mmask16)am, U);
+        const __m512 nf = _mm512_sub_ps(_mm512_set1_ps(1.0f), fr);
+        for (int k = 0; k < 4; k++)
+            T[k] = _mm512_add_ps(_mm512_mul_ps(nf, T[k]), _mm512_mul_ps(fr, U[k]));
+    }
+    /* ftex_env_avx2 */
+    __m512i ch[4];
+    for (int k = 0; k < 4; k++) {
+        __m512 y = q->replace ? T[k] : _mm512_mul_ps(_mm512_loadu_ps(q->cf[k]), T[k]);
+        y = _mm512_add_ps(y, _mm512_set1_ps(0.5f));
+        y = _mm512_max_ps(y, zero);
+        y = _mm512_min_ps(y, _mm512_set1_ps(255.0f));
+        ch[k] = _mm512_cvttps_epi32(y);
+    }
+    const __m512i px = _mm512_or_si512(_mm512_or_si512(ch[0], _mm512_slli_epi32(ch[1], 8)),
+                                       _mm512_or_si512(_mm512_slli_epi32(ch[2], 16), _mm512_slli_epi32(ch[3], 24)));
+    /* (lane by lane in order: a later pixel at the same place is written
+     * after an earlier one) */
+    uint32_t w[16];
+    _mm512_storeu_si512((void *)w, px);
+    for (unsigned m = am; m; m &= m - 1) {
+        const int j = __builtin_ctz(m);
+        memcpy(q->color + 4 * (size_t)q->at[j], &w[j], 4);
+    }
+    zmm_high_zero();
+}
+
+/* hgl_kernels.ftex_box and ftex_flush of the avx512 set: ftex_box_avx2's,
+ * with a queue of sixteen-pixel vectors. */
+AVX512 static void ftex_box_avx512(struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
+                                   uint8_t *color, size_t stride, struct hgl_ftex_queue *q)
+{
+    ftex_box_lanes(f, b, color, stride, q, 16);
+    zmm_high_zero();
+}
+
+AVX512 static void ftex_flush_avx512(struct hgl_ftex_queue *q)
+{
+    ftex_flush_lanes(q, 16);
 }
 
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
@@ -1580,5 +1851,5 @@ const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx
 const struct hgl_kernels hgl_kernels_avx512 = {"avx512",    cov_avx2,    depth_avx2,
                                                color_avx2,  zrange_avx2, bilinear_avx2,
                                                trilinear_avx2, ftex_avx2, tiny_avx512,
-                                               ftex_box_avx2, ftex_flush_avx2, true};
+                                               ftex_box_avx512, ftex_flush_avx512, true};
 #endif

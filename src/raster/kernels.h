@@ -109,7 +109,7 @@ struct hgl_ftex_box {
 };
 
 /* Pixels of boxes (ftex_box) whose texturing an implementation holds back,
- * to texture them eight at a time across boxes (a small triangle's box
+ * to texture them eight or sixteen at a time across boxes (a small triangle's box
  * mostly has two or three that pass): one thread's, in pixels of the
  * color buffer that no other thread writes until ftex_flush.  Each pixel
  * gets the value ftex_box would write at once, and they are written in the
@@ -194,8 +194,9 @@ void hgl_ftex_flush_none(struct hgl_ftex_queue *q);
 #if defined(__x86_64__) || defined(__i386__)
 extern const struct hgl_kernels hgl_kernels_sse2;
 extern const struct hgl_kernels hgl_kernels_avx2;
-/* AVX2's, with the small box's stage eight doubles a vector (AVX-512 F,
- * VL and DQ) */
+/* AVX2's, with the small box's stage eight doubles a vector and the
+ * texture stage's held pixels sixteen floats a vector (AVX-512 F, VL and
+ * DQ) */
 extern const struct hgl_kernels hgl_kernels_avx512;
 #endif
 
