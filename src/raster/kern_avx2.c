@@ -1211,13 +1211,19 @@ ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l, const
  * detail) into c once, as hgl_ftex_setup makes them, and of each row's
  * only those that vary and are read, sp, tp and (smooth) e[1], e[2], rows
  * 0 .. 7 a lane each in o[0 .. 3]. */
+AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
+                                            double px, __m256d vq, __m256d ve, __m256 o[4]);
+
 AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
-                                             double px, struct hgl_ftex_chunk *c, __m256 o[4])
+                                             double px, struct hgl_ftex_chunk *c, __m256 o[4],
+                                             __m256d *vqo, __m256d *veo)
 {
     /* 1/q and 1 over the edges' sum (hgl_ftex_scale), then the constants
      * S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
     const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
     const __m256d vq = _mm256_permute4x64_pd(sc, 0), ve = _mm256_permute4x64_pd(sc, 0x55);
+    *vqo = vq;
+    *veo = ve;
     /* (in ftex_chunk_values' order; sp, tp, qp and the edges 0: not read
      * from c when affine, the rows have them) */
     float v[16] = {0.0f};
@@ -1233,6 +1239,15 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
                                                _mm256_mul_ps(_mm256_set1_ps(c->S1), W),
                                                _mm256_mul_ps(_mm256_set1_ps(c->T0), H),
                                                _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
+    ftex_affine_rows_at(f, b, px, vq, ve, o);
+}
+
+/* ftex_box_affine_rows's rows (sp, tp and, smooth, e[1], e[2] of rows 0 ..
+ * 7 a lane each in o[0 .. 3]) at the group's first pixel px, with 1/q vq
+ * and 1 over the edges' sum ve. */
+AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
+                                            double px, __m256d vq, __m256d ve, __m256 o[4])
+{
     const int n = f->smooth ? 4 : 2, groups = b->h > 4 ? 2 : 1;
     __m256d d[2][4];
     __m128 h[2][4];
@@ -1272,14 +1287,19 @@ static const uint64_t ftex_columns[256] = {FTEX_COLS64(0u), FTEX_COLS64(64u), FT
  * lane its row's values (no row's vector left mostly empty, as rows of a
  * few pixels would leave it); with a queue, each vector's coordinates,
  * level of detail and color held there (ftex_hold) to be textured with
- * other boxes' pixels.  A box across two groups goes row by row, after the
- * queue's pixels. */
+ * other boxes' pixels.  A box across two groups is held too where it is
+ * affine, each pixel with its own group's rows (one box in about forty on
+ * small_tris: 0.98 of the time at one and two threads, against row by
+ * row); else it goes row by row, after the queue's pixels. */
 AVX2 __attribute__((always_inline)) static inline void
 ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color, size_t stride,
                struct hgl_ftex_queue *q, const int lanes)
 {
     const int base = b->x0 & ~(HGL_CHUNK - 1);
-    if (((b->x0 + b->w - 1) & ~(HGL_CHUNK - 1)) != base) {
+    /* (a box across two groups: held, its pixels each with its own group's
+     * rows, where affine; else row by row, after the queue's pixels) */
+    const bool two = ((b->x0 + b->w - 1) & ~(HGL_CHUNK - 1)) != base;
+    if (two && !(q && f->affine)) {
         if (q)
             ftex_flush_lanes(q, lanes); /* (what came before is written before) */
         hgl_ftex_rows(ftex_avx2, f, b, color, stride);
@@ -1307,11 +1327,15 @@ ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *c
     struct hgl_ftex_chunk c;
     c.off = b->x0 - base;
     hgl_ftex_setup_fields(f, &c);
-    __m256 rv[15];
+    __m256 rv[15], rv2[4];
     struct ftex_lanes va; /* (affine: the values the same in every row) */
     if (c.affine) {
-        /* the constants once, and the rows' sp, tp, e[1], e[2] in rv[0 .. 3] */
-        ftex_box_affine_rows(f, b, base + 0.5, &c, rv);
+        /* the constants once, and the rows' sp, tp, e[1], e[2] in rv[0 .. 3]
+         * (and those of the second group in rv2) */
+        __m256d vq, ve;
+        ftex_box_affine_rows(f, b, base + 0.5, &c, rv, &vq, &ve);
+        if (two)
+            ftex_affine_rows_at(f, b, base + HGL_CHUNK + 0.5, vq, ve, rv2);
         const __m256 zero = _mm256_setzero_ps();
         va = (struct ftex_lanes){.qp = zero, .S0 = _mm256_set1_ps(c.S0), .S1 = _mm256_set1_ps(c.S1),
                                  .T0 = _mm256_set1_ps(c.T0), .T1 = _mm256_set1_ps(c.T1),
@@ -1335,12 +1359,22 @@ ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *c
         const __m256i row = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pr + i)));
         const __m256i col = _mm256_cvtepu8_epi32(_mm_loadl_epi64((const __m128i *)(const void *)(pc + i)));
         struct ftex_lanes v;
+        __m256i step = _mm256_add_epi32(col, _mm256_set1_epi32(c.off));
         if (c.affine) {
             v = va;
             v.sp = _mm256_permutevar8x32_ps(rv[0], row);
             v.tp = _mm256_permutevar8x32_ps(rv[1], row);
             v.e[1] = _mm256_permutevar8x32_ps(rv[2], row);
             v.e[2] = _mm256_permutevar8x32_ps(rv[3], row);
+            if (two) { /* (the lanes in the second group: its rows, steps from its first pixel) */
+                const __m256i hi = _mm256_cmpgt_epi32(step, _mm256_set1_epi32(HGL_CHUNK - 1));
+                const __m256 his = _mm256_castsi256_ps(hi);
+                v.sp = _mm256_blendv_ps(v.sp, _mm256_permutevar8x32_ps(rv2[0], row), his);
+                v.tp = _mm256_blendv_ps(v.tp, _mm256_permutevar8x32_ps(rv2[1], row), his);
+                v.e[1] = _mm256_blendv_ps(v.e[1], _mm256_permutevar8x32_ps(rv2[2], row), his);
+                v.e[2] = _mm256_blendv_ps(v.e[2], _mm256_permutevar8x32_ps(rv2[3], row), his);
+                step = _mm256_sub_epi32(step, _mm256_and_si256(hi, _mm256_set1_epi32(HGL_CHUNK)));
+            }
         } else {
             __m256 *vv[15] = {&v.sp, &v.tp, &v.qp, &v.S0, &v.S1, &v.T0, &v.T1, &v.Q0, &v.Q1,
                               &v.e[0], &v.e[1], &v.e[2], &v.a[0], &v.a[1], &v.a[2]};
@@ -1348,7 +1382,7 @@ ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *c
                 *vv[k] = _mm256_permutevar8x32_ps(rv[k], row);
             v.lam = _mm256_setzero_ps(); /* (not read: each pixel's is found) */
         }
-        const __m256 fi = _mm256_cvtepi32_ps(_mm256_add_epi32(col, _mm256_set1_epi32(c.off)));
+        const __m256 fi = _mm256_cvtepi32_ps(step);
         if (q) { /* the coordinates, the level of detail and the color, held */
             __m256 ss, tt, l, cf[4];
             ftex_coords_avx2(&c, &v, fi, &ss, &tt, &l);
