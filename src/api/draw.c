@@ -458,6 +458,12 @@ struct setup_group {
                                             those of t0 + keep[t - t0]) */
     const struct hgl_rvertex *vs[4][4]; /* each triangle's tri_rverts */
     struct hgl_box_quad q;
+    /* the kernels' ftex_quad, where the texture planes and the float
+     * texture stage's constants are made a group at a time (else NULL),
+     * and what it made of the group */
+    void (*ftex_quad)(const struct hgl_sampler *sm, const double es[3][3][4],
+                      const float *const tc[4][3], struct hgl_ftex_quad *out);
+    struct hgl_ftex_quad tq;
 };
 
 /* The number in the batch of the chunk's t-th triangle to set up (t from
@@ -494,6 +500,14 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
                     tri[k][i] = vk[i];
             }
             hgl_blinn_quad(j->st, tri, (int)n, &g->q);
+            if (g->ftex_quad && g->q.finished) {
+                const float *tc[4][3];
+                for (int k = 0; k < 4; k++)
+                    for (int i = 0; i < 3; i++)
+                        tc[k][i] = tri[(size_t)k < n ? k : 0][i]->attr + 4;
+                g->ftex_quad(j->st->sampler, (const double(*)[3][4])g->q.es, (const float *const(*)[3])tc,
+                             &g->tq);
+            }
         }
         vs = g->vs[lane];
         if ((g->q.decided >> lane & 1u) && (g->q.drawn >> lane & 1u) &&
@@ -502,7 +516,7 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
         if (g->q.finished >> lane & 1u) {
             if (!hgl_setup_quad(j->st, &g->q, lane, &p->tri))
                 return false;
-            hgl_prepare_attrs(j->st, vs[0], vs[1], vs[2], vs[3], p);
+            hgl_prepare_attrs(j->st, vs[0], vs[1], vs[2], vs[3], p, g->ftex_quad ? &g->tq : NULL, lane);
             return true;
         }
         if (g->q.decided >> lane & 1u) {
@@ -781,6 +795,8 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
     struct hgl_prepared p;
     struct hgl_rvertex made[3 * SETUP_CHUNK]; /* (fused: the chunk's vertices) */
     struct setup_group g = {.quad = hgl_box_quad_ok(), .band_y0 = INT_MIN, .band_y1 = INT_MAX};
+    if (plan->tiny_tex) /* (the small boxes' texture stage reads them) */
+        g.ftex_quad = plan->k->ftex_quad;
     struct tally tl = {NULL, NULL};
     uint8_t keep[SETUP_CHUNK];
     if (count > 1) {

@@ -1206,39 +1206,51 @@ ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l, const
                         _mm256_loadu_si256((const __m256i *)(const void *)(q->at + lanes)));
 }
 
-/* ftex_box_rows4 of an affine triangle (f->affine): the constant values
- * (the planes' steps over q, the edges' over their sum, the level of
- * detail) into c once, as hgl_ftex_setup makes them, and of each row's
- * only those that vary and are read, sp, tp and (smooth) e[1], e[2], rows
- * 0 .. 7 a lane each in o[0 .. 3]. */
 AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
                                             double px, __m256d vq, __m256d ve, __m256 o[4]);
 
+/* ftex_box_rows4 of an affine triangle (f->affine): the constant values
+ * (the planes' steps over q, the edges' over their sum, the level of
+ * detail) into c once, as hgl_ftex_setup makes them (or as f has them made
+ * ahead, f->pre), 1/q and 1 over the edges' sum into every lane of *vqo and
+ * *veo, and of each row's only those that vary and are read, sp, tp and
+ * (smooth) e[1], e[2], rows 0 .. 7 a lane each in o[0 .. 3]. */
 AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
                                              double px, struct hgl_ftex_chunk *c, __m256 o[4],
                                              __m256d *vqo, __m256d *veo)
 {
-    /* 1/q and 1 over the edges' sum (hgl_ftex_scale), then the constants
-     * S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
-    const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
-    const __m256d vq = _mm256_permute4x64_pd(sc, 0), ve = _mm256_permute4x64_pd(sc, 0x55);
-    *vqo = vq;
-    *veo = ve;
     /* (in ftex_chunk_values' order; sp, tp, qp and the edges 0: not read
      * from c when affine, the rows have them) */
     float v[16] = {0.0f};
-    _mm_storeu_ps(v + 3, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->S[1], f->T[0], f->T[1]), vq)));
-    _mm_storeu_ps(v + 7, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[0], f->Q[1], 0.0, 0.0), vq)));
-    _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
-    ftex_chunk_values(f, v, c);
-    /* hgl_ftex_setup_sampler's level of detail (its operations in a vector:
-     * the scalar log2's test of the mantissa would be a branch, which the
-     * triangles' random derivatives mispredict) */
-    const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
-    c->lam = _mm256_cvtss_f32(ftex_lambda_avx2(c, _mm256_mul_ps(_mm256_set1_ps(c->S0), W),
-                                               _mm256_mul_ps(_mm256_set1_ps(c->S1), W),
-                                               _mm256_mul_ps(_mm256_set1_ps(c->T0), H),
-                                               _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
+    __m256d vq, ve;
+    if (f->pre) { /* (made ahead, ftex_quad_avx2) */
+        vq = _mm256_set1_pd(f->vq);
+        ve = _mm256_set1_pd(f->ve);
+        memcpy(v + 3, f->pv, 6 * sizeof(float));
+        memcpy(v + 12, f->pv + 6, 3 * sizeof(float));
+        ftex_chunk_values(f, v, c);
+        c->lam = f->plam;
+    } else {
+        /* 1/q and 1 over the edges' sum (hgl_ftex_scale), then the
+         * constants S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
+        const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
+        vq = _mm256_permute4x64_pd(sc, 0);
+        ve = _mm256_permute4x64_pd(sc, 0x55);
+        _mm_storeu_ps(v + 3, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->S[1], f->T[0], f->T[1]), vq)));
+        _mm_storeu_ps(v + 7, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[0], f->Q[1], 0.0, 0.0), vq)));
+        _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
+        ftex_chunk_values(f, v, c);
+        /* hgl_ftex_setup_sampler's level of detail (its operations in a
+         * vector: the scalar log2's test of the mantissa would be a branch,
+         * which the triangles' random derivatives mispredict) */
+        const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
+        c->lam = _mm256_cvtss_f32(ftex_lambda_avx2(c, _mm256_mul_ps(_mm256_set1_ps(c->S0), W),
+                                                   _mm256_mul_ps(_mm256_set1_ps(c->S1), W),
+                                                   _mm256_mul_ps(_mm256_set1_ps(c->T0), H),
+                                                   _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
+    }
+    *vqo = vq;
+    *veo = ve;
     ftex_affine_rows_at(f, b, px, vq, ve, o);
 }
 
@@ -1281,6 +1293,56 @@ AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const
 #define FTEX_COLS64(m) FTEX_COLS16(m), FTEX_COLS16((m) + 16), FTEX_COLS16((m) + 32), FTEX_COLS16((m) + 48)
 static const uint64_t ftex_columns[256] = {FTEX_COLS64(0u), FTEX_COLS64(64u), FTEX_COLS64(128u),
                                            FTEX_COLS64(192u)};
+
+/* hgl_kernels.ftex_quad: hgl_prepare_attrs's planes ((0 + s0 e0) + s1 e1)
+ * + s2 e2 and ftex_box_affine_rows's constants from them, a triangle a
+ * lane: a group's divisions and logarithm are then one each, not four,
+ * and off the way from a triangle's box to its pixels (small_tris 0.982
+ * of the time at one thread, 0.986 at two, in pairings within one
+ * build).  The lanes past the group's last triangle repeat its first. */
+AVX2 static void ftex_quad_avx2(const struct hgl_sampler *sm, const double es[3][3][4],
+                                const float *const tc[4][3], struct hgl_ftex_quad *out)
+{
+    __m256d E[3][3], tex[3][3]; /* (tex[c][i]: vertex i's s, t or q) */
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < 3; k++)
+            E[i][k] = _mm256_loadu_pd(es[i][k]);
+        static const int at[3] = {0, 1, 3};
+        for (int c = 0; c < 3; c++)
+            tex[c][i] = _mm256_cvtps_pd(
+                _mm_setr_ps(tc[0][i][at[c]], tc[1][i][at[c]], tc[2][i][at[c]], tc[3][i][at[c]]));
+    }
+    double(*const planes[3])[4] = {out->S, out->T, out->Q};
+    __m256d P[3][3];
+    for (int c = 0; c < 3; c++)
+        for (int k = 0; k < 3; k++) {
+            __m256d sum = _mm256_add_pd(_mm256_setzero_pd(), _mm256_mul_pd(tex[c][0], E[0][k]));
+            sum = _mm256_add_pd(sum, _mm256_mul_pd(tex[c][1], E[1][k]));
+            P[c][k] = _mm256_add_pd(sum, _mm256_mul_pd(tex[c][2], E[2][k]));
+            _mm256_storeu_pd(planes[c][k], P[c][k]);
+        }
+    const __m256d vq = ftex_scale4(P[2][2]);
+    const __m256d ve = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0][2], E[1][2]), E[2][2]));
+    _mm256_storeu_pd(out->vq, vq);
+    _mm256_storeu_pd(out->ve, ve);
+    __m128 pv[9];
+    const __m256d scaled[9] = {_mm256_mul_pd(P[0][0], vq), _mm256_mul_pd(P[0][1], vq), _mm256_mul_pd(P[1][0], vq),
+                               _mm256_mul_pd(P[1][1], vq), _mm256_mul_pd(P[2][0], vq), _mm256_mul_pd(P[2][1], vq),
+                               _mm256_mul_pd(E[0][0], ve), _mm256_mul_pd(E[1][0], ve), _mm256_mul_pd(E[2][0], ve)};
+    for (int k = 0; k < 9; k++) {
+        pv[k] = ftex_to_float4(scaled[k]);
+        _mm_storeu_ps(out->pv[k], pv[k]);
+    }
+    const struct hgl_ftex_args f = {.sm = sm, .affine = true};
+    struct hgl_ftex_chunk c;
+    hgl_ftex_setup_fields(&f, &c);
+    const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h);
+    const __m256 l = ftex_lambda_avx2(&c, _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[0]), W),
+                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[1]), W),
+                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[2]), H),
+                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[3]), H));
+    _mm_storeu_ps(out->lam, _mm256_castps256_ps128(l));
+}
 
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
  * lane, and the box's pixels that passed packed eight to a vector, each
@@ -1881,9 +1943,10 @@ AVX512 static void ftex_flush_avx512(struct hgl_ftex_queue *q)
 const struct hgl_kernels hgl_kernels_avx2 = {"avx2",      cov_avx2,    depth_avx2,
                                              color_avx2,  zrange_avx2, bilinear_avx2,
                                              trilinear_avx2, ftex_avx2, tiny_avx2,
-                                             ftex_box_avx2, ftex_flush_avx2, true};
+                                             ftex_box_avx2, ftex_flush_avx2, ftex_quad_avx2, true};
 const struct hgl_kernels hgl_kernels_avx512 = {"avx512",    cov_avx2,    depth_avx2,
                                                color_avx2,  zrange_avx2, bilinear_avx2,
                                                trilinear_avx2, ftex_avx2, tiny_avx512,
-                                               ftex_box_avx512, ftex_flush_avx512, true};
+                                               ftex_box_avx512, ftex_flush_avx512, ftex_quad_avx2,
+                                               true};
 #endif

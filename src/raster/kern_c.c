@@ -78,4 +78,4 @@ void hgl_ftex_flush_none(struct hgl_ftex_queue *q)
 const struct hgl_kernels hgl_kernels_c = {"c",        cov_c,          depth_c,
                                           color_c,    zrange_c,       hgl_bilinear_c,
                                           hgl_trilinear_c, hgl_ftex_c, hgl_tiny_c, ftex_box_c,
-                                          hgl_ftex_flush_none, false};
+                                          hgl_ftex_flush_none, NULL, false};

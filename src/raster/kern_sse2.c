@@ -420,5 +420,5 @@ HGL_SSE2_ATTR static void ftex_box_sse2(struct hgl_ftex_args *f, const struct hg
 const struct hgl_kernels hgl_kernels_sse2 = {"sse2",      cov_sse2,       depth_sse2,
                                              color_sse2,  zrange_sse2,    hgl_bilinear_c,
                                              hgl_trilinear_c, ftex_sse2,  hgl_tiny_c,
-                                             ftex_box_sse2, hgl_ftex_flush_none, false};
+                                             ftex_box_sse2, hgl_ftex_flush_none, NULL, false};
 #endif

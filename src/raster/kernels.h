@@ -91,6 +91,22 @@ struct hgl_ftex_args {
                                  triangle (Q and the edges' sum at the window's
                                  origin), which every chunk is scaled by */
     float c0[4], d1[4], d2[4];
+    /* Affine, every chunk's constants made ahead (pre true; else not
+     * read): 1/q and 1 over the edges' sum (hgl_ftex_scale of qa and ea;
+     * ve read only when smooth), the planes' steps S0, S1, T0, T1, Q0, Q1
+     * over q and the edges' a[0 .. 2] over their sum (pv, in that order)
+     * and the level of detail, as hgl_ftex_setup makes them. */
+    bool pre;
+    double vq, ve;
+    float pv[9], plam;
+};
+
+/* Four triangles' texture planes and the constants of hgl_ftex_args.pre
+ * made from them, each value a lane's (hgl_kernels.ftex_quad). */
+struct hgl_ftex_quad {
+    double S[3][4], T[3][4], Q[3][4]; /* as hgl_prepared's */
+    double vq[4], ve[4];
+    float pv[9][4], lam[4];
 };
 
 /* The float texture stage (hgl_ftex_args) over a small triangle's box: the
@@ -175,6 +191,14 @@ struct hgl_kernels {
     void (*ftex_box)(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *color,
                      size_t stride, struct hgl_ftex_queue *q);
     void (*ftex_flush)(struct hgl_ftex_queue *q);
+    /* NULL, or: four triangles' planes and constants (hgl_ftex_quad) under
+     * sampler sm from their edges es (es[i][k][lane]: coefficient k of edge
+     * i, already times sign(det)) and each vertex i's s, t, r, q at
+     * tc[lane][i], with the same operations as hgl_prepare_attrs and
+     * hgl_ftex_setup, four at a time (where a triangle is not affine its
+     * constants are never read) */
+    void (*ftex_quad)(const struct hgl_sampler *sm, const double es[3][3][4],
+                      const float *const tc[4][3], struct hgl_ftex_quad *out);
     /* the CPU has AVX2, and the vertex stage, the set-up and the bands'
      * tests take their AVX2 paths (transform.c, light.c, setup.c) */
     bool avx2;

@@ -273,7 +273,11 @@ struct hgl_prepared {
     bool smooth;                   /* interpolate color (else flat_*) */
     bool tex_affine;               /* w and q equal at the vertices: S/Q affine on screen */
     uint8_t flat_rgba[4];
+    bool ftex_pre;                 /* the float texture stage's affine constants made
+                                      (hgl_ftex_args.pre: vq, ve, pv, plam) */
     double flat_color[4];
+    double vq, ve;
+    float pv[9], plam;
     struct hgl_tri_setup tri;
     float eye[3][3];               /* the vertices' eye positions (fog) */
 };
@@ -309,11 +313,15 @@ bool hgl_prepare_box(const struct hgl_raster_state *st, const struct hgl_rvertex
 bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                         const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
                         const struct hgl_rvertex *provoking, struct hgl_prepared *p);
+struct hgl_ftex_quad;
 /* The rest of hgl_prepare_finish once p->tri is set up whole (as
- * hgl_setup_quad sets it up). */
+ * hgl_setup_quad sets it up); with tq (not NULL), the texture planes and
+ * the float texture stage's constants are lane's of tq (made by the
+ * kernels' ftex_quad from the same edges and vertices). */
 void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                        const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
-                       const struct hgl_rvertex *provoking, struct hgl_prepared *p);
+                       const struct hgl_rvertex *provoking, struct hgl_prepared *p,
+                       const struct hgl_ftex_quad *tq, int lane);
 
 /* Rasterize a prepared triangle in the part of its box inside r.  Threads
  * given disjoint rectangles may run this on the same framebuffer at once;

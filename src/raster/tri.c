@@ -330,6 +330,13 @@ static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl
         fa->d1[k] = smooth ? p->color[1][k] - a0 : 0.0f;
         fa->d2[k] = smooth ? p->color[2][k] - a0 : 0.0f;
     }
+    fa->pre = p->ftex_pre;
+    if (p->ftex_pre) {
+        fa->vq = p->vq;
+        fa->ve = p->ve;
+        memcpy(fa->pv, p->pv, sizeof fa->pv);
+        fa->plam = p->plam;
+    }
 }
 
 /* The pixel loop.  Constant flags: depth (a depth test runs), smooth (color
@@ -592,13 +599,14 @@ bool hgl_prepare_finish(const struct hgl_raster_state *st, const struct hgl_rver
 {
     if (!hgl_setup_finish(st, v0, v1, v2, &p->tri))
         return false;
-    hgl_prepare_attrs(st, v0, v1, v2, provoking, p);
+    hgl_prepare_attrs(st, v0, v1, v2, provoking, p, NULL, 0);
     return true;
 }
 
 void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,
                        const struct hgl_rvertex *v1, const struct hgl_rvertex *v2,
-                       const struct hgl_rvertex *provoking, struct hgl_prepared *p)
+                       const struct hgl_rvertex *provoking, struct hgl_prepared *p,
+                       const struct hgl_ftex_quad *tq, int lane)
 {
     /* Two-sided lighting: back faces take the back colors (spec 2.13.1). */
     const int co = st->two_sided && !p->tri.front ? 8 : 0;
@@ -620,6 +628,7 @@ void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvert
         }
     }
     p->smooth = smooth;
+    p->ftex_pre = false;
     if (!smooth)
         for (int c = 0; c < 4; c++) {
             p->flat_color[c] = provoking->attr[co + c];
@@ -630,6 +639,20 @@ void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvert
          * Q is q times it) */
         p->tex_affine = v0->clip[3] == v1->clip[3] && v1->clip[3] == v2->clip[3] &&
                         v0->attr[7] == v1->attr[7] && v1->attr[7] == v2->attr[7];
+        if (tq) {
+            for (int k = 0; k < 3; k++) {
+                p->S[k] = tq->S[k][lane];
+                p->T[k] = tq->T[k][lane];
+                p->Q[k] = tq->Q[k][lane];
+            }
+            p->ftex_pre = p->tex_affine;
+            p->vq = tq->vq[lane];
+            p->ve = tq->ve[lane];
+            for (int k = 0; k < 9; k++)
+                p->pv[k] = tq->pv[k][lane];
+            p->plam = tq->lam[lane];
+            return;
+        }
         for (int k = 0; k < 3; k++) {
             p->S[k] = p->T[k] = p->Q[k] = 0.0;
             for (int i = 0; i < 3; i++) {

@@ -314,6 +314,22 @@ static void ftex_random_args(struct hgl_ftex_args *a, const struct hgl_sampler *
         a->d1[k] = (float)(urand() * 2 - 1);
         a->d2[k] = (float)(urand() * 2 - 1);
     }
+    a->pre = false;
+}
+
+/* f's affine constants made ahead (hgl_ftex_args.pre) from the plain C
+ * setup's values: what a box stage must take as they are. */
+static void ftex_make_pre(struct hgl_ftex_args *f)
+{
+    struct hgl_ftex_chunk c;
+    hgl_ftex_setup(f, 0, &c);
+    f->vq = hgl_ftex_scale(f->qa);
+    f->ve = hgl_ftex_scale(f->ea);
+    const float pv[9] = {c.S0, c.S1, c.T0, c.T1, c.Q0, c.Q1, hgl_to_float(f->a[0] * f->ve),
+                         hgl_to_float(f->a[1] * f->ve), hgl_to_float(f->a[2] * f->ve)};
+    memcpy(f->pv, pv, sizeof pv);
+    f->plam = c.lam;
+    f->pre = true;
 }
 
 static void check_ftex(const struct hgl_kernels *k)
@@ -437,7 +453,7 @@ static void check_ftex_box(const struct hgl_kernels *k)
     for (size_t i = 0; i < sizeof texels; i++)
         texels[i] = (uint8_t)next();
     static uint8_t want[BW * BH * 4], got[BW * BH * 4];
-    int straddled = 0, pixels = 0;
+    int straddled = 0, pixels = 0, pre = 0;
     for (int it = 0; it < 20000; it++) {
         const struct hgl_sampler sm = ftex_sampler(texels);
         struct hgl_ftex_args a;
@@ -453,10 +469,18 @@ static void check_ftex_box(const struct hgl_kernels *k)
         struct hgl_ftex_args f = a;
         k->ftex_box(&f, &b, got, BW, NULL);
         assert_memory_equal(want, got, sizeof want);
+        if (a.affine) { /* (and with the constants made ahead) */
+            memset(got, 0x5a, sizeof got);
+            f = a;
+            ftex_make_pre(&f);
+            k->ftex_box(&f, &b, got, BW, NULL);
+            assert_memory_equal(want, got, sizeof want);
+            pre++;
+        }
     }
-    print_message("simd %s: ftex boxes: %d pixels, %d boxes across two groups\n", k->name, pixels,
-                  straddled);
-    assert_true(straddled > 3000 && pixels > 100000);
+    print_message("simd %s: ftex boxes: %d pixels, %d boxes across two groups, %d with constants made ahead\n",
+                  k->name, pixels, straddled, pre);
+    assert_true(straddled > 3000 && pixels > 100000 && pre > 3000);
     int held = 0, runs = 0;
     for (int it = 0; it < 3000; it++) {
         struct hgl_sampler sm[2] = {ftex_sampler(texels), ftex_sampler(texels)};
@@ -476,6 +500,8 @@ static void check_ftex_box(const struct hgl_kernels *k)
             a.replace = next() % 6 == 0 ? !replace : replace;
             held += ftex_box_want(&a, &b, want);
             struct hgl_ftex_args f = a;
+            if (a.affine && next() % 2)
+                ftex_make_pre(&f);
             k->ftex_box(&f, &b, got, BW, &q);
         }
         k->ftex_flush(&q);
@@ -485,6 +511,64 @@ static void check_ftex_box(const struct hgl_kernels *k)
     }
     print_message("simd %s: ftex boxes held: %d runs, %d pixels\n", k->name, runs, held);
     assert_true(held > 50000);
+}
+
+/* The kernels' ftex_quad (where they have one) against hgl_prepare_attrs's
+ * planes and the plain C setup's constants (ftex_make_pre), bit for bit,
+ * lane by lane: random edges and texture coordinates, some of them zero,
+ * huge or beyond the float range once scaled. */
+static void check_ftex_quad(const struct hgl_kernels *k)
+{
+    if (!k->ftex_quad)
+        return;
+    static uint8_t texels[128 * 64 * 4];
+    int lanes = 0;
+    for (int it = 0; it < 20000; it++) {
+        const struct hgl_sampler sm = ftex_sampler(texels);
+        double es[3][3][4];
+        float tcv[4][3][4];
+        const float *tc[4][3];
+        for (int lane = 0; lane < 4; lane++)
+            for (int i = 0; i < 3; i++) {
+                for (int c = 0; c < 3; c++)
+                    es[i][c][lane] = next() % 20 ? (urand() * 2 - 1) * (c == 2 ? 400.0 : 4.0) : val(1e30);
+                for (int c = 0; c < 4; c++)
+                    tcv[lane][i][c] = next() % 20 ? (float)((urand() * 2 - 1) * 3.0) : (float)val(1e6);
+                if (next() % 4 == 0)
+                    tcv[lane][i][3] = 1.0f;
+                tc[lane][i] = tcv[lane][i];
+            }
+        struct hgl_ftex_quad out;
+        k->ftex_quad(&sm, (const double(*)[3][4])es, (const float *const(*)[3])tc, &out);
+        for (int lane = 0; lane < 4; lane++) {
+            double P[3][3]; /* S, T, Q as hgl_prepare_attrs sums them */
+            static const int at[3] = {0, 1, 3};
+            for (int c = 0; c < 3; c++)
+                for (int e = 0; e < 3; e++) {
+                    P[c][e] = 0.0;
+                    for (int i = 0; i < 3; i++)
+                        P[c][e] += (double)tcv[lane][i][at[c]] * es[i][e][lane];
+                }
+            const double(*const got[3])[4] = {out.S, out.T, out.Q};
+            for (int c = 0; c < 3; c++)
+                for (int e = 0; e < 3; e++)
+                    assert_memory_equal(&P[c][e], &got[c][e][lane], sizeof(double));
+            struct hgl_ftex_args f = {.sm = &sm, .smooth = true, .affine = true};
+            f.S[0] = P[0][0], f.S[1] = P[0][1], f.T[0] = P[1][0], f.T[1] = P[1][1];
+            f.Q[0] = P[2][0], f.Q[1] = P[2][1], f.qa = P[2][2];
+            f.ea = (es[0][2][lane] + es[1][2][lane]) + es[2][2][lane];
+            for (int e = 0; e < 3; e++)
+                f.a[e] = es[e][0][lane];
+            ftex_make_pre(&f);
+            assert_memory_equal(&f.vq, &out.vq[lane], sizeof(double));
+            assert_memory_equal(&f.ve, &out.ve[lane], sizeof(double));
+            for (int v = 0; v < 9; v++)
+                assert_memory_equal(&f.pv[v], &out.pv[v][lane], sizeof(float));
+            assert_memory_equal(&f.plam, &out.lam[lane], sizeof(float));
+            lanes++;
+        }
+    }
+    print_message("simd %s: ftex_quad: %d triangles\n", k->name, lanes);
 }
 
 /* The plain C single-precision texture stage against the exact formulas
@@ -600,6 +684,7 @@ static void test_kernels_identical(void **state)
         check_texture(k);
         check_ftex(k);
         check_ftex_box(k);
+        check_ftex_quad(k);
         tried++;
     }
     print_message("simd: compared %d SIMD implementation(s) with the plain C one\n", tried);
