@@ -440,7 +440,7 @@ HGL_PREFETCHES void prefetch_slot(const struct hgl_prepared *p, size_t bytes, en
 /* The bytes of a prepared triangle that a batch under st writes and reads. */
 static size_t slot_bytes(const struct hgl_raster_state *st)
 {
-    return st->nclip || st->fog ? sizeof(struct hgl_prepared) : HGL_PREPARED_PLAIN;
+    return st->nclip || st->fog ? HGL_PREPARED_SHARED : HGL_PREPARED_PLAIN;
 }
 
 /* Do rows y0 up to y1 meet rows b0 up to b1 (a band)? */

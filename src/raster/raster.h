@@ -264,9 +264,10 @@ static inline bool hgl_edge_inside(const double e[3], double px, double py)
 
 /* A triangle ready for the pixel loop: what it interpolates and its
  * setup (the most read first, as in hgl_tri_setup).  What the user clip
- * planes and fog add (tri.clip, eye) comes last: without them a
- * triangle's first HGL_PREPARED_PLAIN bytes are all that is written and
- * read of it. */
+ * planes and fog add (tri.clip, eye) comes last but for the texture
+ * stage's constants made ahead: without them a triangle's first
+ * HGL_PREPARED_PLAIN bytes are all that is written and read of it, where
+ * it is set up for another thread or for later. */
 struct hgl_prepared {
     double S[3], T[3], Q[3];       /* texture planes: sum s_i e_i, t_i e_i, q_i e_i */
     float color[3][4];             /* the vertices' colors (smooth) */
@@ -274,14 +275,18 @@ struct hgl_prepared {
     bool tex_affine;               /* w and q equal at the vertices: S/Q affine on screen */
     uint8_t flat_rgba[4];
     bool ftex_pre;                 /* the float texture stage's affine constants made
-                                      (hgl_ftex_args.pre: vq, ve, pv, plam) */
+                                      (hgl_ftex_args.pre: vq, ve, pv and plam below) */
     double flat_color[4];
-    double vq, ve;
-    float pv[9], plam;
     struct hgl_tri_setup tri;
     float eye[3][3];               /* the vertices' eye positions (fog) */
+    /* (only where ftex_pre, which a triangle drawn where it is set up
+     * alone has: never copied or moved between threads) */
+    double vq, ve;
+    float pv[9], plam;
 };
 #define HGL_PREPARED_PLAIN offsetof(struct hgl_prepared, tri.clip)
+/* ... and with them, all there is of it then */
+#define HGL_PREPARED_SHARED offsetof(struct hgl_prepared, vq)
 _Static_assert(offsetof(struct hgl_prepared, tri.clip) + sizeof(double[HGL_MAX_CLIP_PLANES][3]) ==
                    offsetof(struct hgl_prepared, eye),
                "the clip planes and the eye positions come last");
