@@ -312,6 +312,12 @@ struct hgl_context {
      * triangles */
     struct hgl_band_count band_count[HGL_POOL_MAX_THREADS];
     uint32_t *band_rows;
+    /* in bands, from float position arrays: per band (BATCH each), the
+     * triangles of each chunk of the batch that may meet it, by their
+     * numbers in the chunk, and (band_kept, BATCH / 128 per band) how many,
+     * each chunk's found by one thread for every band */
+    uint8_t *band_keep;
+    uint16_t *band_kept;
     size_t band_tris;
     double band_share[HGL_POOL_MAX_THREADS]; /* each thread's share of the last bands */
     bool band_timed;                /* band_share from the threads' times */

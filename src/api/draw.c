@@ -749,40 +749,55 @@ static size_t tile_order(const struct hgl_context *ctx, int b, int count, uint32
     return n;
 }
 
-/* In bands, fused: of the triangles of t0 .. t1 - 1 (at most
- * SETUP_CHUNK), those that may draw in rows b0 up to b1 (hgl_band_keep:
- * the others are drawn by the other bands' threads, and this one neither
- * finds their boxes nor sets them up); returns how many, n.  With a plain
- * source in two steps, only the clip y and w of every vertex are made
- * first, and the kept triangles are then made whole into out[0 .. 3 n -
- * 1] (g->keep NULL).  Else every vertex is made whole into out, as
+/* In bands, fused, from a source other than plain float arrays: of the
+ * triangles of t0 .. t1 - 1 (at most SETUP_CHUNK), those that may draw in
+ * rows b0 up to b1 (hgl_band_keep: the others are drawn by the other
+ * bands' threads, and this one neither finds their boxes nor sets them
+ * up); returns how many.  Every vertex is made whole into out, as
  * transform_tris makes them, and the kept ones' numbers (from t0) are put
  * in keep, in order (g->keep).  (The kept ones are found through keep
- * rather than copied to the front: 0.98.  Not inline, so that its y and
- * w stay out of draw_each's frame: inlined, small_tris at one thread,
- * where it is not called, once took 1.06 times as long with the same
- * instructions; paired again later, in a slower spell, it did not.) */
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
+ * rather than copied to the front: 0.98.) */
 static size_t band_tris(const struct draw_job *j, size_t t0, size_t t1, struct setup_group *g,
                         struct hgl_rvertex *out, uint8_t *keep)
 {
     _Static_assert(SETUP_CHUNK <= 256, "hgl_band_keep numbers a chunk's triangles in a byte");
-    const size_t lo = j->seq_first + 3 * t0;
-    if (j->plain && j->plain->yw && j->plain->tris) {
-        float y[3][SETUP_CHUNK], w[3][SETUP_CHUNK];
-        float *const yv[3] = {y[0], y[1], y[2]}, *const wv[3] = {w[0], w[1], w[2]};
-        const float *const yc[3] = {y[0], y[1], y[2]}, *const wc[3] = {w[0], w[1], w[2]};
-        j->plain->yw(j->src_arg, j->vs, lo, t1 - t0, yv, wv);
-        const size_t n = hgl_band_keep_yw(j->st, yc, wc, t1 - t0, g->band_y0, g->band_y1, keep);
-        j->plain->tris(j->src_arg, j->vs, lo, keep, n, out);
-        g->keep = NULL;
-        return n;
-    }
     transform_tris(j, t0, t1, out);
     g->keep = keep;
     return hgl_band_keep(j->st, out, t1 - t0, g->band_y0, g->band_y1, keep);
+}
+
+/* In bands, fused, from plain float arrays (j->plain's yw and tris): this
+ * thread's share of the batch's chunks (index of count, each a run of
+ * them), their vertices' clip y and w alone, and for every band the
+ * triangles of each that may draw in it (hgl_band_keep_yw, into
+ * ctx->band_keep and band_kept); then, after the threads' barrier, each
+ * band's thread makes only its kept triangles whole.  (Each thread made the
+ * y and w of every vertex before, about 6% of its time at two threads.
+ * Not inline, so that its y and w stay out of draw_each's frame: inlined,
+ * small_tris at one thread, where it is not called, once took 1.06 times as
+ * long with the same instructions; paired again later, in a slower spell,
+ * it did not.) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void band_keep_shared(const struct draw_job *j, int index, int count)
+{
+    _Static_assert(SETUP_CHUNK <= 256 && SETUP_CHUNK <= UINT16_MAX,
+                   "hgl_band_keep_yw numbers a chunk's triangles in a byte");
+    struct hgl_context *ctx = j->ctx;
+    const size_t chunks = (j->ntris + SETUP_CHUNK - 1) / SETUP_CHUNK;
+    float y[3][SETUP_CHUNK], w[3][SETUP_CHUNK];
+    float *const yv[3] = {y[0], y[1], y[2]}, *const wv[3] = {w[0], w[1], w[2]};
+    const float *const yc[3] = {y[0], y[1], y[2]}, *const wc[3] = {w[0], w[1], w[2]};
+    const size_t c1 = chunks * (size_t)(index + 1) / (size_t)count;
+    for (size_t c = chunks * (size_t)index / (size_t)count; c < c1; c++) {
+        const size_t t0 = c * SETUP_CHUNK, n = j->ntris - t0 < SETUP_CHUNK ? j->ntris - t0 : SETUP_CHUNK;
+        j->plain->yw(j->src_arg, j->vs, j->seq_first + 3 * t0, n, yv, wv);
+        for (int b = 0; b < count; b++)
+            ctx->band_kept[(size_t)b * BATCH_CHUNKS + c] = (uint16_t)hgl_band_keep_yw(
+                j->st, yc, wc, n, j->band_y[b], j->band_y[b + 1], ctx->band_keep + (size_t)b * BATCH + t0);
+    }
+    hgl_pool_barrier(ctx->pool);
 }
 
 /* The batch's triangles set up one after the other, each drawn at once:
@@ -805,10 +820,18 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
         tl = thread_tally(ctx, index);
     }
     const struct hgl_rect r = {INT_MIN, g.band_y0, INT_MAX, g.band_y1};
-    const uint64_t start = count > 1 ? now_ns() : 0;
+    const bool shared = j->fused && count > 1 && j->plain && j->plain->yw && j->plain->tris;
+    if (shared)
+        band_keep_shared(j, index, count);
+    const uint64_t start = count > 1 ? now_ns() : 0; /* (the band's own work) */
     for (size_t t0 = 0; t0 < j->ntris; t0 += SETUP_CHUNK) {
         size_t t1 = t0 + SETUP_CHUNK < j->ntris ? t0 + SETUP_CHUNK : j->ntris;
-        if (j->fused && count > 1) /* (in bands: the triangles that may meet the band) */
+        if (shared) { /* (the band's kept triangles of the chunk, made whole) */
+            const size_t n = ctx->band_kept[(size_t)index * BATCH_CHUNKS + t0 / SETUP_CHUNK];
+            j->plain->tris(j->src_arg, j->vs, j->seq_first + 3 * t0,
+                           ctx->band_keep + (size_t)index * BATCH + t0, n, made);
+            t1 = t0 + n;
+        } else if (j->fused && count > 1) /* (in bands: the triangles that may meet the band) */
             t1 = t0 + band_tris(j, t0, t1, &g, made, keep);
         else if (j->fused)
             transform_tris(j, t0, t1, made);
@@ -919,7 +942,11 @@ void hgl_free_bins(struct hgl_context *ctx)
     free(ctx->bin_span);
     free(ctx->bin_order);
     free(ctx->band_rows);
+    free(ctx->band_keep);
+    free(ctx->band_kept);
     ctx->band_rows = NULL;
+    ctx->band_keep = NULL;
+    ctx->band_kept = NULL;
     ctx->batch_prep = NULL;
     ctx->bin_start = ctx->bin_pos = ctx->bin_list = ctx->bin_order = NULL;
     ctx->bin_span = NULL;
@@ -945,11 +972,13 @@ static bool bins_ready(struct hgl_context *ctx, int nt)
     ctx->bin_span = malloc(threads * BATCH * sizeof *ctx->bin_span);
     ctx->bin_order = malloc(threads * BATCH * sizeof *ctx->bin_order);
     ctx->band_rows = calloc(threads * ctx->bin_stride, sizeof *ctx->band_rows);
+    ctx->band_keep = malloc(threads * BATCH);
+    ctx->band_kept = malloc(threads * BATCH_CHUNKS * sizeof *ctx->band_kept);
     ctx->bin_tiles = nt;
     ctx->bin_threads = (int)threads;
     ctx->bin_prefetchw = hgl_cpu_prefetchw();
     if (ctx->batch_prep && ctx->bin_start && ctx->bin_pos && ctx->bin_list && ctx->bin_span &&
-        ctx->bin_order && ctx->band_rows)
+        ctx->bin_order && ctx->band_rows && ctx->band_keep && ctx->band_kept)
         return true;
     hgl_free_bins(ctx);
     return false;
