@@ -272,7 +272,7 @@ static void derive_vertex_state(struct hgl_context *ctx, bool texturing,
  * does, and draws the triangles that meet its band there (draw_each).
  * Each pixel is again written by one thread in primitive order, and no
  * setup goes from one thread's cache to another's. */
-#define BATCH 4096
+#define BATCH 8192
 #define SETUP_CHUNK 128           /* triangles a thread takes at a time to set up */
 #define PARALLEL_MIN_TRIS 256     /* fewer, and a small area: draw on the calling thread */
 #define PARALLEL_MIN_AREA 16384   /* box pixels */

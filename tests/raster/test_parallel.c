@@ -306,7 +306,7 @@ static void test_depth_scene(void **state)
 /* ---- draw order ------------------------------------------------------------ */
 
 /* 12000 overlapping triangles without the depth test, from a vertex array
- * (three batches, each set up in chunks on the three threads and drawn tile by
+ * (two batches, each set up in chunks on the three threads and drawn tile by
  * tile): at every pixel the color must be that of the last triangle in
  * the array covering it, each triangle's color its own number.  Pixels
  * whose last deciding triangle has an edge within 1e-6 pixel are not

@@ -905,7 +905,7 @@ static void quads(void)
  * vertices behind the eye under a perspective. */
 static void array_tris(unsigned seed, int first, int n, bool rgba, bool interleaved)
 {
-    enum { NA = 3 * 6600 };
+    enum { NA = 3 * 9900 };
     static GLfloat v[NA][9], p[NA][3], c[NA][4], t[NA][2];
     unsigned s = seed;
     for (int i = first / 3; i < first / 3 + n && 3 * i + 2 < NA; i++) {
@@ -1068,8 +1068,8 @@ static void scene(int k)
     case 10: /* small textured triangles from float arrays, then more in
               * perspective, some behind the eye */
         glEnable(GL_TEXTURE_2D);
-        array_tris(70, 0, 5000, true, false); /* (more than a batch) */
-        array_tris(71, 3 * 5100, 1500, false, true); /* (from element 15300) */
+        array_tris(70, 0, 8500, true, false); /* (more than a batch) */
+        array_tris(71, 3 * 8600, 1250, false, true); /* (from element 25800) */
         glDisable(GL_TEXTURE_2D);
         glMatrixMode(GL_PROJECTION);
         glFrustum(-0.1, 0.1, -0.075, 0.075, 0.1, 10.0);
