@@ -1021,6 +1021,27 @@ ftex_sample_lanes(const struct hgl_ftex_queue *q, bool lin, __m256i li, __m256 s
     ftex_weigh(g, L.w, out);
 }
 
+/* How hgl_ftex_choose picks a minified pixel's levels under sm: 0 the base
+ * level alone, 1 the nearest level (MIPMAP_NEAREST), 2 the two around the
+ * level of detail (MIPMAP_LINEAR); *linmin, whether within a level it
+ * filters linearly. */
+static inline int ftex_min_kind(const struct hgl_sampler *sm, bool *linmin)
+{
+    switch (sm->min_filter) {
+    case HGL_FILTER_NEAREST:
+    case HGL_FILTER_LINEAR:
+        *linmin = sm->min_filter == HGL_FILTER_LINEAR;
+        return 0;
+    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
+    case HGL_FILTER_LINEAR_MIPMAP_NEAREST:
+        *linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+        return 1;
+    default:
+        *linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+        return 2;
+    }
+}
+
 /* The held pixels 0 .. 7 of q whose lanes are set in am: the rest of
  * hgl_ftex_pixel from their coordinates, levels of detail and colors. */
 AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
@@ -1034,24 +1055,15 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
     __m256i la = _mm256_set1_epi32(b), lb = la;
     __m256 fr = zero;
     bool linmin;
-    switch (sm->min_filter) {
-    case HGL_FILTER_NEAREST:
-    case HGL_FILTER_LINEAR:
-        linmin = sm->min_filter == HGL_FILTER_LINEAR;
-        break;
-    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
-    case HGL_FILTER_LINEAR_MIPMAP_NEAREST: {
-        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+    const int kind = ftex_min_kind(sm, &linmin);
+    if (kind == 1) {
         const __m256i dc = _mm256_add_epi32(_mm256_cvttps_epi32(_mm256_ceil_ps(_mm256_sub_ps(l, _mm256_set1_ps(0.5f)))),
                                             _mm256_set1_epi32(b));
         const __m256 within = _mm256_cmp_ps(l, _mm256_set1_ps((float)(qd - b) + 0.5f), _CMP_LE_OQ);
         /* (a lane that minifies has l > 0, so that at l <= 1/2 ceil(l - 1/2)
          * is 0 and dc the base level, as hgl_ftex_choose has it) */
         la = lb = _mm256_blendv_epi8(_mm256_set1_epi32(qd), dc, _mm256_castps_si256(within));
-        break;
-    }
-    default: {
-        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+    } else if (kind == 2) {
         const __m256 last = _mm256_cmp_ps(l, _mm256_set1_ps((float)(qd - b)), _CMP_GE_OQ);
         const __m256 fl = _mm256_floor_ps(l);
         const __m256i d = _mm256_add_epi32(_mm256_cvttps_epi32(fl), _mm256_set1_epi32(b));
@@ -1059,8 +1071,6 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
         lb = _mm256_blendv_epi8(_mm256_add_epi32(d, _mm256_set1_epi32(1)), _mm256_set1_epi32(qd),
                                 _mm256_castps_si256(last));
         fr = _mm256_andnot_ps(last, _mm256_sub_ps(l, fl));
-        break;
-    }
     }
     const __m256i mini = _mm256_castps_si256(minify);
     la = _mm256_blendv_epi8(_mm256_set1_epi32(b), la, mini);
@@ -1848,30 +1858,19 @@ AVX512 __attribute__((noinline)) static void ftex_held16(struct hgl_ftex_queue *
     __m512i la = vb, lb = vb;
     __m512 fr = zero;
     bool linmin;
-    switch (sm->min_filter) {
-    case HGL_FILTER_NEAREST:
-    case HGL_FILTER_LINEAR:
-        linmin = sm->min_filter == HGL_FILTER_LINEAR;
-        break;
-    case HGL_FILTER_NEAREST_MIPMAP_NEAREST:
-    case HGL_FILTER_LINEAR_MIPMAP_NEAREST: {
-        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_NEAREST;
+    const int kind = ftex_min_kind(sm, &linmin);
+    if (kind == 1) {
         const __m512i dc = _mm512_add_epi32(
             _mm512_cvttps_epi32(_mm512_ceil_ps(_mm512_sub_ps(l, _mm512_set1_ps(0.5f)))), vb);
         const __mmask16 within = _mm512_cmp_ps_mask(l, _mm512_set1_ps((float)(qd - b) + 0.5f), _CMP_LE_OQ);
         la = lb = _mm512_mask_mov_epi32(vqd, within, dc);
-        break;
-    }
-    default: {
-        linmin = sm->min_filter == HGL_FILTER_LINEAR_MIPMAP_LINEAR;
+    } else if (kind == 2) {
         const __mmask16 last = _mm512_cmp_ps_mask(l, _mm512_set1_ps((float)(qd - b)), _CMP_GE_OQ);
         const __m512 fl = _mm512_floor_ps(l);
         const __m512i d = _mm512_add_epi32(_mm512_cvttps_epi32(fl), vb);
         la = _mm512_mask_mov_epi32(d, last, vqd);
         lb = _mm512_mask_mov_epi32(_mm512_add_epi32(d, _mm512_set1_epi32(1)), last, vqd);
         fr = _mm512_maskz_sub_ps((__mmask16)~last, l, fl);
-        break;
-    }
     }
     la = _mm512_mask_mov_epi32(vb, minify, la);
     lb = _mm512_mask_mov_epi32(vb, minify, lb);
