@@ -651,14 +651,14 @@ void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvert
             for (int k = 0; k < 9; k++)
                 p->pv[k] = tq->pv[k][lane];
             p->plam = tq->lam[lane];
-            return;
-        }
-        for (int k = 0; k < 3; k++) {
-            p->S[k] = p->T[k] = p->Q[k] = 0.0;
-            for (int i = 0; i < 3; i++) {
-                p->S[k] += (double)vs[i]->attr[4] * p->tri.e[i][k];
-                p->T[k] += (double)vs[i]->attr[5] * p->tri.e[i][k];
-                p->Q[k] += (double)vs[i]->attr[7] * p->tri.e[i][k];
+        } else {
+            for (int k = 0; k < 3; k++) {
+                p->S[k] = p->T[k] = p->Q[k] = 0.0;
+                for (int i = 0; i < 3; i++) {
+                    p->S[k] += (double)vs[i]->attr[4] * p->tri.e[i][k];
+                    p->T[k] += (double)vs[i]->attr[5] * p->tri.e[i][k];
+                    p->Q[k] += (double)vs[i]->attr[7] * p->tri.e[i][k];
+                }
             }
         }
     }
