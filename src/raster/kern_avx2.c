@@ -1042,6 +1042,32 @@ static inline int ftex_min_kind(const struct hgl_sampler *sm, bool *linmin)
     }
 }
 
+/* The held pixels of q whose lanes are set in am one by one, as
+ * hgl_ftex_pixel textures them (levels past the queue's table of eight, or
+ * lanes filtered both ways). */
+static void ftex_held_each(const struct hgl_ftex_queue *q, unsigned am)
+{
+    const struct hgl_ftex_chunk c = {.cmag = q->cmag};
+    for (unsigned m = am; m; m &= m - 1) {
+        const int j = __builtin_ctz(m);
+        float A[4];
+        const float col[4] = {q->cf[0][j], q->cf[1][j], q->cf[2][j], q->cf[3][j]};
+        hgl_ftex_texel(q->sm, &c, q->lam[j], q->s[j], q->t[j], A);
+        hgl_ftex_env(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
+    }
+}
+
+/* The colors px[j] of the held pixels whose lanes are set in am written,
+ * lane by lane in order (a later pixel at the same place after an earlier
+ * one). */
+static inline void ftex_held_write(const struct hgl_ftex_queue *q, const uint32_t *px, unsigned am)
+{
+    for (unsigned m = am; m; m &= m - 1) {
+        const int j = __builtin_ctz(m);
+        memcpy(q->color + 4 * (size_t)q->at[j], &px[j], 4);
+    }
+}
+
 /* The held pixels 0 .. 7 of q whose lanes are set in am: the rest of
  * hgl_ftex_pixel from their coordinates, levels of detail and colors. */
 AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
@@ -1083,16 +1109,7 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
     const int far = _mm256_movemask_ps(_mm256_castsi256_ps(
                         _mm256_or_si256(_mm256_cmpgt_epi32(ia, top), _mm256_cmpgt_epi32(ib, top)))) & am;
     if (far || (mn && mn != am && linmag != linmin)) {
-        /* (levels past the table's eight, or lanes filtered both ways: one
-         * by one, as hgl_ftex_pixel) */
-        const struct hgl_ftex_chunk c = {.cmag = q->cmag};
-        for (unsigned m = (unsigned)am; m; m &= m - 1) {
-            const int j = __builtin_ctz(m);
-            float A[4];
-            const float col[4] = {q->cf[0][j], q->cf[1][j], q->cf[2][j], q->cf[3][j]};
-            hgl_ftex_texel(sm, &c, q->lam[j], q->s[j], q->t[j], A);
-            hgl_ftex_env(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
-        }
+        ftex_held_each(q, (unsigned)am);
         return;
     }
     const bool lin = mn ? linmin : linmag;
@@ -1128,10 +1145,7 @@ AVX2 static void ftex_held(struct hgl_ftex_queue *q, int am)
     const __m256i px = ftex_env_avx2(q->replace, T, cf);
     uint32_t w[8];
     _mm256_storeu_si256((__m256i *)(void *)w, px);
-    for (unsigned m = (unsigned)am; m; m &= m - 1) {
-        const int j = __builtin_ctz(m);
-        memcpy(q->color + 4 * (size_t)q->at[j], &w[j], 4);
-    }
+    ftex_held_write(q, w, (unsigned)am);
 }
 
 /* The held pixels textured sixteen at a time (the avx512 set's queue). */
@@ -1881,15 +1895,7 @@ AVX512 __attribute__((noinline)) static void ftex_held16(struct hgl_ftex_queue *
     const __m512i top = _mm512_set1_epi32(q->nlev - 1);
     const unsigned far = (_mm512_cmpgt_epi32_mask(ia, top) | _mm512_cmpgt_epi32_mask(ib, top)) & am;
     if (far || (mn && mn != am && linmag != linmin)) {
-        /* (as ftex_held: one by one) */
-        const struct hgl_ftex_chunk c = {.cmag = q->cmag};
-        for (unsigned m = am; m; m &= m - 1) {
-            const int j = __builtin_ctz(m);
-            float A[4];
-            const float col[4] = {q->cf[0][j], q->cf[1][j], q->cf[2][j], q->cf[3][j]};
-            hgl_ftex_texel(sm, &c, q->lam[j], q->s[j], q->t[j], A);
-            hgl_ftex_env(q->replace, A, col, q->color + 4 * (size_t)q->at[j]);
-        }
+        ftex_held_each(q, am);
         zmm_high_zero();
         return;
     }
@@ -1914,14 +1920,9 @@ AVX512 __attribute__((noinline)) static void ftex_held16(struct hgl_ftex_queue *
     }
     const __m512i px = _mm512_or_si512(_mm512_or_si512(ch[0], _mm512_slli_epi32(ch[1], 8)),
                                        _mm512_or_si512(_mm512_slli_epi32(ch[2], 16), _mm512_slli_epi32(ch[3], 24)));
-    /* (lane by lane in order: a later pixel at the same place is written
-     * after an earlier one) */
     uint32_t w[16];
     _mm512_storeu_si512((void *)w, px);
-    for (unsigned m = am; m; m &= m - 1) {
-        const int j = __builtin_ctz(m);
-        memcpy(q->color + 4 * (size_t)q->at[j], &w[j], 4);
-    }
+    ftex_held_write(q, w, am);
     zmm_high_zero();
 }
 
