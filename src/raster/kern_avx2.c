@@ -1230,6 +1230,33 @@ ftex_hold(struct hgl_ftex_queue *q, int cnt, __m256 s, __m256 t, __m256 l, const
                         _mm256_loadu_si256((const __m256i *)(const void *)(q->at + lanes)));
 }
 
+/* An affine triangle's constants (hgl_ftex_args.pre), a triangle a lane,
+ * as hgl_ftex_setup makes them: from its planes' x and y coefficients P
+ * (S, T, Q: S[0], S[1], T[0], T[1], Q[0], Q[1]), Q's constant term qa, the
+ * edges' x coefficients a and their constant terms' sum ea, 1/q (*vq) and
+ * 1 over that sum (*ve) by hgl_ftex_scale, the steps over them (pv, in
+ * hgl_ftex_args.pv's order) and the level of detail under c's sampler
+ * values (*lam). */
+AVX2 __attribute__((always_inline)) static inline void
+ftex_affine_consts4(const struct hgl_ftex_chunk *c, const __m256d P[6], __m256d qa, const __m256d a[3],
+                    __m256d ea, __m256d *vq, __m256d *ve, __m128 pv[9], __m128 *lam)
+{
+    *vq = ftex_scale4(qa);
+    *ve = ftex_scale4(ea);
+    for (int k = 0; k < 6; k++)
+        pv[k] = ftex_to_float4(_mm256_mul_pd(P[k], *vq));
+    for (int k = 0; k < 3; k++)
+        pv[6 + k] = ftex_to_float4(_mm256_mul_pd(a[k], *ve));
+    /* (hgl_ftex_setup_sampler's level of detail, its operations in a
+     * vector: the scalar log2's test of the mantissa would be a branch,
+     * which the triangles' random derivatives mispredict) */
+    const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h), z = _mm256_setzero_ps();
+    *lam = _mm256_castps256_ps128(ftex_lambda_avx2(c, _mm256_mul_ps(_mm256_insertf128_ps(z, pv[0], 0), W),
+                                                   _mm256_mul_ps(_mm256_insertf128_ps(z, pv[1], 0), W),
+                                                   _mm256_mul_ps(_mm256_insertf128_ps(z, pv[2], 0), H),
+                                                   _mm256_mul_ps(_mm256_insertf128_ps(z, pv[3], 0), H)));
+}
+
 AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
                                             double px, __m256d vq, __m256d ve, __m256 o[4]);
 
@@ -1254,24 +1281,19 @@ AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, cons
         memcpy(v + 12, f->pv + 6, 3 * sizeof(float));
         ftex_chunk_values(f, v, c);
         c->lam = f->plam;
-    } else {
-        /* 1/q and 1 over the edges' sum (hgl_ftex_scale), then the
-         * constants S0, S1, T0, T1; Q0, Q1, a0, a1 and a2 */
-        const __m256d sc = ftex_scale4(_mm256_setr_pd(f->qa, f->smooth ? f->ea : 1.0, 1.0, 1.0));
-        vq = _mm256_permute4x64_pd(sc, 0);
-        ve = _mm256_permute4x64_pd(sc, 0x55);
-        _mm_storeu_ps(v + 3, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->S[0], f->S[1], f->T[0], f->T[1]), vq)));
-        _mm_storeu_ps(v + 7, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->Q[0], f->Q[1], 0.0, 0.0), vq)));
-        _mm_storeu_ps(v + 12, ftex_to_float4(_mm256_mul_pd(_mm256_setr_pd(f->a[0], f->a[1], f->a[2], 0.0), ve)));
+    } else { /* (this triangle's in every lane) */
+        const __m256d P[6] = {_mm256_set1_pd(f->S[0]), _mm256_set1_pd(f->S[1]), _mm256_set1_pd(f->T[0]),
+                              _mm256_set1_pd(f->T[1]), _mm256_set1_pd(f->Q[0]), _mm256_set1_pd(f->Q[1])};
+        const __m256d a[3] = {_mm256_set1_pd(f->a[0]), _mm256_set1_pd(f->a[1]), _mm256_set1_pd(f->a[2])};
+        __m128 pv[9], lam;
+        ftex_affine_consts4(c, P, _mm256_set1_pd(f->qa), a, _mm256_set1_pd(f->smooth ? f->ea : 1.0), &vq, &ve,
+                            pv, &lam);
+        for (int k = 0; k < 6; k++)
+            v[3 + k] = _mm_cvtss_f32(pv[k]);
+        for (int k = 0; k < 3; k++)
+            v[12 + k] = _mm_cvtss_f32(pv[6 + k]);
         ftex_chunk_values(f, v, c);
-        /* hgl_ftex_setup_sampler's level of detail (its operations in a
-         * vector: the scalar log2's test of the mantissa would be a branch,
-         * which the triangles' random derivatives mispredict) */
-        const __m256 W = _mm256_set1_ps(c->w), H = _mm256_set1_ps(c->h);
-        c->lam = _mm256_cvtss_f32(ftex_lambda_avx2(c, _mm256_mul_ps(_mm256_set1_ps(c->S0), W),
-                                                   _mm256_mul_ps(_mm256_set1_ps(c->S1), W),
-                                                   _mm256_mul_ps(_mm256_set1_ps(c->T0), H),
-                                                   _mm256_mul_ps(_mm256_set1_ps(c->T1), H)));
+        c->lam = _mm_cvtss_f32(lam);
     }
     *vqo = vq;
     *veo = ve;
@@ -1345,27 +1367,20 @@ AVX2 static void ftex_quad_avx2(const struct hgl_sampler *sm, const double es[3]
             P[c][k] = _mm256_add_pd(sum, _mm256_mul_pd(tex[c][2], E[2][k]));
             _mm256_storeu_pd(planes[c][k], P[c][k]);
         }
-    const __m256d vq = ftex_scale4(P[2][2]);
-    const __m256d ve = ftex_scale4(_mm256_add_pd(_mm256_add_pd(E[0][2], E[1][2]), E[2][2]));
-    _mm256_storeu_pd(out->vq, vq);
-    _mm256_storeu_pd(out->ve, ve);
-    __m128 pv[9];
-    const __m256d scaled[9] = {_mm256_mul_pd(P[0][0], vq), _mm256_mul_pd(P[0][1], vq), _mm256_mul_pd(P[1][0], vq),
-                               _mm256_mul_pd(P[1][1], vq), _mm256_mul_pd(P[2][0], vq), _mm256_mul_pd(P[2][1], vq),
-                               _mm256_mul_pd(E[0][0], ve), _mm256_mul_pd(E[1][0], ve), _mm256_mul_pd(E[2][0], ve)};
-    for (int k = 0; k < 9; k++) {
-        pv[k] = ftex_to_float4(scaled[k]);
-        _mm_storeu_ps(out->pv[k], pv[k]);
-    }
     const struct hgl_ftex_args f = {.sm = sm, .affine = true};
     struct hgl_ftex_chunk c;
     hgl_ftex_setup_fields(&f, &c);
-    const __m256 W = _mm256_set1_ps(c.w), H = _mm256_set1_ps(c.h);
-    const __m256 l = ftex_lambda_avx2(&c, _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[0]), W),
-                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[1]), W),
-                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[2]), H),
-                                      _mm256_mul_ps(_mm256_set_m128(_mm_setzero_ps(), pv[3]), H));
-    _mm_storeu_ps(out->lam, _mm256_castps256_ps128(l));
+    const __m256d steps[6] = {P[0][0], P[0][1], P[1][0], P[1][1], P[2][0], P[2][1]};
+    const __m256d a[3] = {E[0][0], E[1][0], E[2][0]};
+    __m256d vq, ve;
+    __m128 pv[9], lam;
+    ftex_affine_consts4(&c, steps, P[2][2], a, _mm256_add_pd(_mm256_add_pd(E[0][2], E[1][2]), E[2][2]), &vq,
+                        &ve, pv, &lam);
+    _mm256_storeu_pd(out->vq, vq);
+    _mm256_storeu_pd(out->ve, ve);
+    for (int k = 0; k < 9; k++)
+        _mm_storeu_ps(out->pv[k], pv[k]);
+    _mm_storeu_ps(out->lam, lam);
 }
 
 /* hgl_kernels.ftex_box: the rows' chunk values eight rows at once, a row a
