@@ -217,8 +217,11 @@ bool hgl_setup_finish(const struct hgl_raster_state *st, const struct hgl_rverte
 struct hgl_box_quad {
     double v[3][3][4];  /* vertex i's X, Y and w, lane by lane */
     int x0[4], y0[4], x1[4], y1[4]; /* the boxes (drawn lanes) */
-    double e[3][3][4], mag[3][3][4], det[4]; /* hgl_tri_setup's (edges lanes) */
-    /* hgl_setup_finish's (finished lanes): the edges times the sign of det */
+    double det[4];      /* hgl_tri_setup's (edges lanes) */
+    double e[3][3][4], mag[3][3][4]; /* and its edges (edges lanes, made only
+                                        where none is finished) */
+    /* hgl_setup_finish's (finished lanes): the edges times the sign of det;
+     * near and far made only where a finished lane is not between them */
     double es[3][3][4], band[3][4], zplane[3][4], near[3][4], far[3][4];
     unsigned decided;   /* lanes of that case: their box is known here */
     unsigned drawn;     /* of those, the ones whose box holds a pixel centre */
@@ -248,7 +251,8 @@ size_t hgl_band_keep(const struct hgl_raster_state *st, const struct hgl_rvertex
  * Each path keeps what hgl_band_keep keeps of such vertices. */
 size_t hgl_band_keep_yw(const struct hgl_raster_state *st, const float *const y[3],
                         const float *const w[3], size_t n, int b0, int b1, uint8_t *keep);
-/* hgl_setup_box of a drawn lane of q, from its folded vertices and box. */
+/* hgl_setup_box of a drawn lane of q that is not finished, from its folded
+ * vertices and box. */
 bool hgl_setup_box_quad(const struct hgl_raster_state *st, const struct hgl_box_quad *q, int lane,
                         struct hgl_tri_setup *tri);
 /* hgl_setup_box and hgl_setup_finish of a finished lane of q. */

@@ -562,8 +562,6 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
         for (int u = 0; u < 3; u++) {
             e[k][u] = _mm256_sub_pd(p[u], m[u]);
             mag[k][u] = _mm256_add_pd(_mm256_andnot_pd(sign, p[u]), _mm256_andnot_pd(sign, m[u]));
-            _mm256_storeu_pd(q->e[k][u], e[k][u]);
-            _mm256_storeu_pd(q->mag[k][u], mag[k][u]);
         }
     }
     const __m256d t0 = _mm256_mul_pd(V[0][0], e[0][0]), t1 = _mm256_mul_pd(V[0][1], e[0][1]),
@@ -580,6 +578,15 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
     _mm256_storeu_pd(q->det, det);
     q->edges = q->drawn & (unsigned)_mm256_movemask_pd(sure);
     q->finished = st->nclip == 0 ? q->edges : 0u;
+    if (st->nclip) {
+        /* (the edges and their magnitudes are read only by
+         * hgl_setup_box_quad of an edges lane that is not finished) */
+        for (int k = 0; k < 3; k++)
+            for (int u = 0; u < 3; u++) {
+                _mm256_storeu_pd(q->e[k][u], e[k][u]);
+                _mm256_storeu_pd(q->mag[k][u], mag[k][u]);
+            }
+    }
     if (!q->finished)
         return;
     /* hgl_setup_finish: the edges times sign(det) (copysign(1, det)); the
@@ -606,22 +613,30 @@ AVX2 static void blinn_quad_avx2(const struct hgl_raster_state *st,
         between = _mm_and_ps(between, _mm_and_ps(_mm_cmpgt_ps(Wf[i], _mm_setzero_ps()),
                                                  _mm_cmple_ps(_mm_andnot_ps(fsign, Zf[i]), Wf[i])));
     q->between = (unsigned)_mm_movemask_ps(between);
+    /* (the near and far planes are read only for finished lanes not
+     * between them) */
+    const bool planes = (q->finished & ~q->between) != 0u;
     __m256d zp[3] = {zero, zero, zero}, np[3] = {zero, zero, zero}, fp[3] = {zero, zero, zero};
     for (int i = 0; i < 3; i++) {
         const __m256d z = _mm256_cvtps_pd(Zf[i]), w = _mm256_cvtps_pd(Wf[i]);
-        const __m256d wpz = _mm256_add_pd(w, z), wmz = _mm256_sub_pd(w, z);
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < 3; k++)
             zp[k] = _mm256_add_pd(zp[k], _mm256_mul_pd(z, e[i][k]));
-            np[k] = _mm256_add_pd(np[k], _mm256_mul_pd(wpz, e[i][k]));
-            fp[k] = _mm256_add_pd(fp[k], _mm256_mul_pd(wmz, e[i][k]));
+        if (planes) {
+            const __m256d wpz = _mm256_add_pd(w, z), wmz = _mm256_sub_pd(w, z);
+            for (int k = 0; k < 3; k++) {
+                np[k] = _mm256_add_pd(np[k], _mm256_mul_pd(wpz, e[i][k]));
+                fp[k] = _mm256_add_pd(fp[k], _mm256_mul_pd(wmz, e[i][k]));
+            }
         }
     }
     const __m256d inv = _mm256_div_pd(one, _mm256_andnot_pd(sign, det));
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 3; k++)
         _mm256_storeu_pd(q->zplane[k], _mm256_mul_pd(zp[k], inv));
-        _mm256_storeu_pd(q->near[k], np[k]);
-        _mm256_storeu_pd(q->far[k], fp[k]);
-    }
+    if (planes)
+        for (int k = 0; k < 3; k++) {
+            _mm256_storeu_pd(q->near[k], np[k]);
+            _mm256_storeu_pd(q->far[k], fp[k]);
+        }
 }
 
 void hgl_blinn_quad(const struct hgl_raster_state *st, const struct hgl_rvertex *const tri[4][3],

@@ -964,11 +964,14 @@ static void test_blinn_quad_matches(void **state)
                 memset(&got, 0, sizeof got);
                 const bool w_ok = hgl_setup_box(&st, tri[k][0], tri[k][1], tri[k][2], &want);
                 bool g_ok;
+                /* (hgl_setup_box_quad is for the drawn lanes not finished;
+                 * a finished lane is checked whole, below) */
+                const bool fin = q.finished >> k & 1u;
                 if (q.decided >> k & 1u) {
                     decided++;
                     drawn += (int)(q.drawn >> k & 1u);
                     edges += (int)(q.edges >> k & 1u);
-                    g_ok = (q.drawn >> k & 1u) && hgl_setup_box_quad(&st, &q, k, &got);
+                    g_ok = fin ? w_ok : (q.drawn >> k & 1u) && hgl_setup_box_quad(&st, &q, k, &got);
                 } else {
                     undecided++;
                     g_ok = hgl_setup_box(&st, tri[k][0], tri[k][1], tri[k][2], &got);
@@ -978,19 +981,19 @@ static void test_blinn_quad_matches(void **state)
                 if (g_ok != w_ok)
                     fail_msg("%s, group %d, triangle %d: quad says %d, hgl_setup_box %d",
                              impls[im], iter, k, g_ok, w_ok);
-                if (w_ok && memcmp(&got, &want, sizeof got) != 0)
+                if (w_ok && !fin && memcmp(&got, &want, sizeof got) != 0)
                     fail_msg("%s, group %d, triangle %d: the setups differ (box [%d,%d)x[%d,%d) "
                              "and [%d,%d)x[%d,%d))",
                              impls[im], iter, k, got.box.x0, got.box.x1, got.box.y0, got.box.y1,
                              want.box.x0, want.box.x1, want.box.y0, want.box.y1);
                 /* and the whole setup: hgl_setup_quad where the lane is
                  * finished, hgl_setup_finish after the box otherwise */
-                if (!w_ok)
+                if (!w_ok && !fin)
                     continue;
-                const bool wf = hgl_setup_finish(&st, tri[k][0], tri[k][1], tri[k][2], &want);
+                const bool wf = w_ok && hgl_setup_finish(&st, tri[k][0], tri[k][1], tri[k][2], &want);
                 bool gf;
                 memset(&got, 0, sizeof got);
-                if (q.finished >> k & 1u) {
+                if (fin) {
                     finished++;
                     planes += want.test_depth_planes;
                     offsets += st.offset_fill;
