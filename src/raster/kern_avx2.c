@@ -1682,6 +1682,86 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
  * loads and stores), the same operations lane by lane as tiny_halves's;
  * smooth boxes take tiny_halves */
 
+/* Eight doubles of which lanes 0 .. 3 are lo and 4 .. 7 hi. */
+AVX512 __attribute__((always_inline)) static inline __m512d tiny_pair_pd(double lo, double hi)
+{
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_set1_pd(lo)), _mm256_set1_pd(hi), 1);
+}
+
+/* tiny_avx512_body of a box at most four pixels wide: two rows a vector,
+ * row j in lanes 0 .. 3 and row j + 1 in lanes 4 .. 7 (the last row of an
+ * odd count alone), each lane's operations those of its row's lane in
+ * tiny_avx512_body.  (Most boxes of small_tris are that narrow: a row a
+ * vector left half of each vector empty.) */
+AVX512 __attribute__((always_inline)) static inline bool
+tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
+                  size_t stride, unsigned *pass)
+{
+    const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0),
+                                     _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 0.5, 1.5, 2.5, 3.5));
+    __m512d ax[3];
+    for (int k = 0; k < 3; k++)
+        ax[k] = _mm512_mul_pd(_mm512_set1_pd(b->e[k][0]), px);
+    const unsigned cols = (1u << b->w) - 1u;
+    unsigned rows[HGL_TINY_H + 1], any = 0;
+    for (int j = 0; j < b->h; j += 2) {
+        const double py0 = (double)(b->y0 + j) + 0.5, py1 = (double)(b->y0 + j + 1) + 0.5;
+        const unsigned lanes = j + 1 < b->h ? cols | cols << 4 : cols;
+        __mmask8 in = 0xff, out = 0;
+        for (int k = 0; k < 3; k++) {
+            const __m512d E =
+                _mm512_add_pd(ax[k], tiny_pair_pd(b->e[k][1] * py0 + b->e[k][2], b->e[k][1] * py1 + b->e[k][2]));
+            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
+            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
+        }
+        if (~(unsigned)(in | out) & lanes)
+            return false;
+        rows[j] = in & cols;
+        rows[j + 1] = in >> 4 & cols & lanes >> 4;
+        any |= rows[j] | rows[j + 1];
+    }
+    for (int j = 0; j < b->h; j++)
+        pass[j] = 0;
+    if (!any)
+        return true;
+    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(b->z[0]), px);
+    const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
+    const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
+    const __m256i zmax = _mm256_set1_epi32((int)d->max);
+    for (int j = 0; j < b->h; j += 2) {
+        const __mmask8 r0 = (__mmask8)rows[j], r1 = (__mmask8)rows[j + 1];
+        if (!(r0 | r1))
+            continue;
+        const double py0 = (b->y0 + j) + 0.5, py1 = (b->y0 + j + 1) + 0.5;
+        uint32_t *z0 = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
+        uint32_t *z1 = j + 1 < b->h ? z0 + stride : z0; /* (read and written only where r1 has a pixel) */
+        const __m512d v = _mm512_add_pd(
+            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, tiny_pair_pd(b->z[1] * py0 + b->z[2],
+                                                                         b->z[1] * py1 + b->z[2])),
+                                        scale),
+                          offset),
+            toffset);
+        const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
+        const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
+        const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
+        const __m256i z = _mm256_mask_mov_epi32(_mm256_maskz_mov_epi32(gt0, t), ge1, zmax);
+        const __m256i stored = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_maskz_loadu_epi32(r0, z0)),
+                                                       _mm_maskz_loadu_epi32(r1, z1), 1);
+        const __mmask8 ok = (__mmask8)((d->func & 1 ? _mm256_cmplt_epu32_mask(z, stored) : 0) |
+                                       (d->func & 2 ? _mm256_cmpeq_epu32_mask(z, stored) : 0) |
+                                       (d->func & 4 ? _mm256_cmpgt_epu32_mask(z, stored) : 0));
+        const __mmask8 p0 = r0 & ok, p1 = r1 & (__mmask8)(ok >> 4);
+        pass[j] = p0;
+        if (j + 1 < b->h)
+            pass[j + 1] = p1;
+        if (d->write) {
+            _mm_mask_storeu_epi32(z0, p0, _mm256_castsi256_si128(z));
+            _mm_mask_storeu_epi32(z1, p1, _mm256_extracti128_si256(z, 1));
+        }
+    }
+    return true;
+}
+
 AVX512 __attribute__((always_inline)) static inline bool
 tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                  const struct hgl_color_args *c, uint8_t *rgba, size_t stride, unsigned *pass)
@@ -1689,6 +1769,8 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
     if (c)
         return b->w > 4 ? tiny_halves(b, d, zbuf, c, rgba, stride, pass, 2)
                         : tiny_halves(b, d, zbuf, c, rgba, stride, pass, 1);
+    if (b->w <= 4)
+        return tiny_avx512_pairs(b, d, zbuf, stride, pass);
     const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0),
                                      _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
     __m512d ax[3];
