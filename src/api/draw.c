@@ -449,6 +449,25 @@ static inline bool rows_meet(int y0, int y1, int b0, int b1)
     return y1 > b0 && y0 < b1;
 }
 
+/* A thread's counts of the batch it draws (choose_bands reads them). */
+struct tally {
+    struct hgl_band_count *c;
+    uint32_t *rows;
+};
+
+static struct tally thread_tally(struct hgl_context *ctx, int index)
+{
+    return (struct tally){&ctx->band_count[index], ctx->band_rows + (size_t)index * ctx->bin_stride};
+}
+
+/* A triangle of box `box` that draws something, its part from row y0 on. */
+static inline void tally_add(struct tally t, const struct hgl_rect *box, int y0)
+{
+    t.c->drawn++;
+    t.c->area += (uint64_t)(box->x1 - box->x0) * (uint64_t)(box->y1 - box->y0);
+    t.rows[(box->y0 > y0 ? box->y0 : y0) / HGL_TILE_H]++;
+}
+
 /* A chunk's triangles in groups of four from its first (quad: with the
  * boxes of a group found at once, hgl_blinn_quad). */
 struct setup_group {
@@ -464,6 +483,12 @@ struct setup_group {
     void (*ftex_quad)(const struct hgl_sampler *sm, const double es[3][3][4],
                       const float *const tc[4][3], struct hgl_ftex_quad *out);
     struct hgl_ftex_quad tq;
+    /* with ftex_quad, the finished lanes that are small boxes drawn at
+     * once from the group (hgl_raster_quad) with plan in rect, each
+     * counted in tl as draw_each counts it */
+    const struct hgl_raster_plan *plan;
+    struct hgl_rect rect;
+    struct tally tl;
 };
 
 /* The number in the batch of the chunk's t-th triangle to set up (t from
@@ -514,6 +539,16 @@ static bool prepare(const struct draw_job *j, size_t t, size_t t0, size_t t1,
             !rows_meet(g->q.y0[lane], g->q.y1[lane], g->band_y0, g->band_y1))
             return false;
         if (g->q.finished >> lane & 1u) {
+            if (g->ftex_quad) {
+                /* (drawn here, or culled: nothing left for the caller) */
+                const enum hgl_quad_draw d = hgl_raster_quad(g->plan, &g->q, lane, &g->tq, vs, g->rect);
+                if (d == HGL_QUAD_DRAWN && g->tl.c) {
+                    const struct hgl_rect box = {g->q.x0[lane], g->q.y0[lane], g->q.x1[lane], g->q.y1[lane]};
+                    tally_add(g->tl, &box, g->band_y0);
+                }
+                if (d != HGL_QUAD_SETUP)
+                    return false;
+            }
             if (!hgl_setup_quad(j->st, &g->q, lane, &p->tri))
                 return false;
             hgl_prepare_attrs(j->st, vs[0], vs[1], vs[2], vs[3], p, g->ftex_quad ? &g->tq : NULL, lane);
@@ -538,25 +573,6 @@ static uint64_t now_ns(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
-}
-
-/* A thread's counts of the batch it draws (choose_bands reads them). */
-struct tally {
-    struct hgl_band_count *c;
-    uint32_t *rows;
-};
-
-static struct tally thread_tally(struct hgl_context *ctx, int index)
-{
-    return (struct tally){&ctx->band_count[index], ctx->band_rows + (size_t)index * ctx->bin_stride};
-}
-
-/* A triangle of box `box` that draws something, its part from row y0 on. */
-static inline void tally_add(struct tally t, const struct hgl_rect *box, int y0)
-{
-    t.c->drawn++;
-    t.c->area += (uint64_t)(box->x1 - box->x0) * (uint64_t)(box->y1 - box->y0);
-    t.rows[(box->y0 > y0 ? box->y0 : y0) / HGL_TILE_H]++;
 }
 
 /* The end of chunk c of the batch (its triangles are c * SETUP_CHUNK on). */
@@ -820,6 +836,9 @@ static void draw_each(const struct draw_job *j, const struct hgl_raster_plan *pl
         tl = thread_tally(ctx, index);
     }
     const struct hgl_rect r = {INT_MIN, g.band_y0, INT_MAX, g.band_y1};
+    g.plan = plan;
+    g.rect = r;
+    g.tl = tl;
     const bool shared = j->fused && count > 1 && j->plain && j->plain->yw && j->plain->tris;
     if (shared)
         band_keep_shared(j, index, count);

@@ -375,6 +375,21 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
 extern bool hgl_raster_tiny_on;
 void hgl_raster_planned(const struct hgl_raster_plan *pl, const struct hgl_prepared *p,
                         struct hgl_rect r);
+/* What hgl_raster_quad did. */
+enum hgl_quad_draw {
+    HGL_QUAD_SETUP,  /* nothing: the lane is to be set up and drawn whole */
+    HGL_QUAD_CULLED, /* nothing, its facing culled (as hgl_setup_quad refuses it) */
+    HGL_QUAD_DRAWN   /* drawn */
+};
+/* A finished lane of q (hgl_setup_quad's case) whose texture planes and
+ * constants are tq's, its vertices vs as hgl_prepare_attrs takes them,
+ * drawn in r as hgl_raster_planned draws it set up (the same fragments,
+ * the same bits), where it is a small box through the tiny stage and the
+ * float texture stage (pl->tiny_tex), from q and tq as they are, without
+ * the set-up triangle (hgl_prepared) in between; else nothing is done. */
+enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struct hgl_box_quad *q, int lane,
+                                   const struct hgl_ftex_quad *tq, const struct hgl_rvertex *const vs[4],
+                                   struct hgl_rect r);
 /* The pixels pl->queue holds, written. */
 void hgl_raster_flush(const struct hgl_raster_plan *pl);
 /* The prefetch builtin has no effect GCC knows of: a function of prefetches

@@ -955,6 +955,83 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
     return true;
 }
 
+enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struct hgl_box_quad *q, int lane,
+                                   const struct hgl_ftex_quad *tq, const struct hgl_rvertex *const vs[4],
+                                   struct hgl_rect r)
+{
+    const struct hgl_raster_state *st = pl->st;
+    /* (hgl_raster_planned's case of the tiny stage: no plane to test, and
+     * the plan's depth offset, 0, the triangle's) */
+    if (!pl->tiny_tex || !(q->between >> lane & 1u) || st->offset_fill)
+        return HGL_QUAD_SETUP;
+    r = rect_meet(r, (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]});
+    if (r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 - r.x0 > HGL_TINY_W || r.y1 - r.y0 > HGL_TINY_H)
+        return HGL_QUAD_SETUP;
+    /* hgl_setup_quad's facing */
+    const bool front = (q->det[lane] > 0.0) == st->front_is_ccw;
+    if (((st->cull & HGL_CULL_FRONT) && front) || ((st->cull & HGL_CULL_BACK) && !front))
+        return HGL_QUAD_CULLED;
+    double e[3][3], band[3], zplane[3];
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < 3; k++)
+            e[i][k] = q->es[i][k][lane];
+        band[i] = q->band[i][lane];
+        zplane[i] = q->zplane[i][lane];
+    }
+    struct hgl_framebuffer *fb = pl->fb;
+    const unsigned touch = fb->pend_any ? pl->touch : 0u;
+    if (fb->pend_any & touch)
+        resolve_rect(fb, r, touch);
+    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, (const double(*)[3])e, band, zplane};
+    unsigned pass[HGL_TINY_H];
+    const size_t stride = (size_t)fb->width;
+    if (!pl->k->tiny(&b, &pl->da, fb->depth, NULL, NULL, stride, pass))
+        return HGL_QUAD_SETUP; /* (nothing written: the rows decide) */
+    /* hgl_prepare_attrs's colors and texture planes, as ftex_args has them */
+    const int co = st->two_sided && !front ? 8 : 0;
+    const float *c[3] = {vs[0]->attr + co, vs[1]->attr + co, vs[2]->attr + co};
+    bool smooth = !st->flat;
+    const struct hgl_rvertex *provoking = vs[3];
+    if (smooth && memcmp(c[0], c[1], 4 * sizeof c[0][0]) == 0 && memcmp(c[0], c[2], 4 * sizeof c[0][0]) == 0) {
+        smooth = false;
+        provoking = vs[0];
+    }
+    struct hgl_ftex_args fa;
+    fa.sm = st->sampler;
+    fa.S[0] = tq->S[0][lane];
+    fa.S[1] = tq->S[1][lane];
+    fa.T[0] = tq->T[0][lane];
+    fa.T[1] = tq->T[1][lane];
+    fa.Q[0] = tq->Q[0][lane];
+    fa.Q[1] = tq->Q[1][lane];
+    fa.smooth = smooth;
+    fa.replace = st->texenv == HGL_ENV_REPLACE;
+    fa.affine = vs[0]->clip[3] == vs[1]->clip[3] && vs[1]->clip[3] == vs[2]->clip[3] &&
+                vs[0]->attr[7] == vs[1]->attr[7] && vs[1]->attr[7] == vs[2]->attr[7];
+    fa.qa = tq->Q[2][lane];
+    fa.ea = (e[0][2] + e[1][2]) + e[2][2];
+    for (int k = 0; k < 3; k++)
+        fa.a[k] = e[k][0];
+    for (int k = 0; k < 4; k++) {
+        const float a0 = smooth ? c[0][k] : provoking->attr[co + k];
+        fa.c0[k] = a0;
+        fa.d1[k] = smooth ? c[1][k] - a0 : 0.0f;
+        fa.d2[k] = smooth ? c[2][k] - a0 : 0.0f;
+    }
+    fa.pre = fa.affine;
+    if (fa.pre) {
+        fa.vq = tq->vq[lane];
+        fa.ve = tq->ve[lane];
+        for (int k = 0; k < 9; k++)
+            fa.pv[k] = tq->pv[k][lane];
+        fa.plam = tq->lam[lane];
+    }
+    const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, tq->S[2][lane], tq->T[2][lane], tq->Q[2][lane],
+                                    {e[0][1], e[1][1], e[2][1]}, {e[0][2], e[1][2], e[2][2]}};
+    pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
+    return HGL_QUAD_DRAWN;
+}
+
 void hgl_raster_flush(const struct hgl_raster_plan *pl)
 {
     if (pl->queue && pl->queue->n)

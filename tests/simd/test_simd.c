@@ -1064,6 +1064,39 @@ static void scene(int k)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glShadeModel(GL_SMOOTH);
+        /* the same with faces culled (front ones, then back ones with
+         * clockwise fronts), and lit on both sides: back faces in the back
+         * material's colors (the small boxes drawn straight from a group
+         * of set-ups choose them there) */
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        mixed_tris(63, 800, 6.0f, 50, false);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CW);
+        mixed_tris(64, 800, 6.0f, 50, false);
+        glFrontFace(GL_CCW);
+        glDisable(GL_CULL_FACE);
+        {
+            const GLfloat front[4] = {0.9f, 0.6f, 0.2f, 1.0f}, back[4] = {0.1f, 0.4f, 0.9f, 0.7f};
+            glEnable(GL_LIGHTING);
+            glEnable(GL_LIGHT0);
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+            glMaterialfv(GL_FRONT, GL_DIFFUSE, front);
+            glMaterialfv(GL_BACK, GL_DIFFUSE, back);
+            glNormal3f(0.3f, 0.2f, 0.9f);
+            mixed_tris(65, 1000, 6.0f, 50, false);
+            glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+            glDisable(GL_LIGHT0);
+            glDisable(GL_LIGHTING);
+        }
+        /* with a polygon offset; and boxes past the small size in one
+         * direction (some as wide as eleven pixels but low enough) */
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(2.0f, 4.0f);
+        mixed_tris(66, 600, 6.0f, 50, false);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        mixed_tris(67, 600, 11.0f, 1000, false);
         break;
     case 10: /* small textured triangles from float arrays, then more in
               * perspective, some behind the eye */
