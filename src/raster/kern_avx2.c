@@ -1262,38 +1262,52 @@ AVX2 static inline void ftex_affine_rows_at(const struct hgl_ftex_args *f, const
 
 /* ftex_box_rows4 of an affine triangle (f->affine): the constant values
  * (the planes' steps over q, the edges' over their sum, the level of
- * detail) into c once, as hgl_ftex_setup makes them (or as f has them made
- * ahead, f->pre), 1/q and 1 over the edges' sum into every lane of *vqo and
- * *veo, and of each row's only those that vary and are read, sp, tp and
- * (smooth) e[1], e[2], rows 0 .. 7 a lane each in o[0 .. 3]. */
+ * detail), as hgl_ftex_setup makes them (or as f has them made ahead,
+ * f->pre), into every lane of *va (whose sp, tp and e vary by row and are
+ * left 0) and, where c is not NULL, into c once (c's sampler fields are
+ * read only where they are not made ahead, and set there); 1/q and 1 over
+ * the edges' sum into every lane of *vqo and *veo; and of each row's only
+ * those that vary and are read, sp, tp and (smooth) e[1], e[2], rows 0 ..
+ * 7 a lane each in o[0 .. 3].  (Made ahead and held, nothing goes through
+ * c: small_tris wrote some 25 fewer values a triangle.) */
 AVX2 static inline void ftex_box_affine_rows(const struct hgl_ftex_args *f, const struct hgl_ftex_box *b,
-                                             double px, struct hgl_ftex_chunk *c, __m256 o[4],
-                                             __m256d *vqo, __m256d *veo)
+                                             double px, struct hgl_ftex_chunk *c, struct ftex_lanes *va,
+                                             __m256 o[4], __m256d *vqo, __m256d *veo)
 {
-    /* (in ftex_chunk_values' order; sp, tp, qp and the edges 0: not read
-     * from c when affine, the rows have them) */
-    float v[16] = {0.0f};
     __m256d vq, ve;
+    __m256 pv[9], lam;
     if (f->pre) { /* (made ahead, ftex_quad_avx2) */
         vq = _mm256_set1_pd(f->vq);
         ve = _mm256_set1_pd(f->ve);
-        memcpy(v + 3, f->pv, 6 * sizeof(float));
-        memcpy(v + 12, f->pv + 6, 3 * sizeof(float));
-        ftex_chunk_values(f, v, c);
-        c->lam = f->plam;
+        for (int k = 0; k < 9; k++)
+            pv[k] = _mm256_broadcast_ss(&f->pv[k]);
+        lam = _mm256_broadcast_ss(&f->plam);
     } else { /* (this triangle's in every lane) */
         const __m256d P[6] = {_mm256_set1_pd(f->S[0]), _mm256_set1_pd(f->S[1]), _mm256_set1_pd(f->T[0]),
                               _mm256_set1_pd(f->T[1]), _mm256_set1_pd(f->Q[0]), _mm256_set1_pd(f->Q[1])};
         const __m256d a[3] = {_mm256_set1_pd(f->a[0]), _mm256_set1_pd(f->a[1]), _mm256_set1_pd(f->a[2])};
-        __m128 pv[9], lam;
+        __m128 pv4[9], lam4;
         ftex_affine_consts4(c, P, _mm256_set1_pd(f->qa), a, _mm256_set1_pd(f->smooth ? f->ea : 1.0), &vq, &ve,
-                            pv, &lam);
+                            pv4, &lam4);
+        for (int k = 0; k < 9; k++)
+            pv[k] = _mm256_set1_ps(_mm_cvtss_f32(pv4[k]));
+        lam = _mm256_set1_ps(_mm_cvtss_f32(lam4));
+    }
+    /* (in ftex_chunk_values' order: sp, tp, qp and the edges 0, the rows
+     * have them; the edges' steps 0 unless smooth) */
+    const __m256 zero = _mm256_setzero_ps();
+    *va = (struct ftex_lanes){.sp = zero, .tp = zero, .qp = zero, .S0 = pv[0], .S1 = pv[1], .T0 = pv[2],
+                              .T1 = pv[3], .Q0 = pv[4], .Q1 = pv[5], .lam = lam, .e = {zero, zero, zero},
+                              .a = {f->smooth ? pv[6] : zero, f->smooth ? pv[7] : zero,
+                                    f->smooth ? pv[8] : zero}};
+    if (c) {
+        float v[16] = {0.0f};
         for (int k = 0; k < 6; k++)
-            v[3 + k] = _mm_cvtss_f32(pv[k]);
+            v[3 + k] = _mm256_cvtss_f32(pv[k]);
         for (int k = 0; k < 3; k++)
-            v[12 + k] = _mm_cvtss_f32(pv[6 + k]);
+            v[12 + k] = _mm256_cvtss_f32(pv[6 + k]);
         ftex_chunk_values(f, v, c);
-        c->lam = _mm_cvtss_f32(lam);
+        c->lam = _mm256_cvtss_f32(lam);
     }
     *vqo = vq;
     *veo = ve;
@@ -1424,25 +1438,24 @@ ftex_box_lanes(struct hgl_ftex_args *f, const struct hgl_ftex_box *b, uint8_t *c
     const uint64_t r0 = pr[0] * 0x0101010101010101u, c0 = pc[0] * 0x0101010101010101u;
     memcpy(pr + np, &r0, 8);
     memcpy(pc + np, &c0, 8);
-    /* the rows' values */
+    /* the rows' values; c, where it is read: by the pixels one by one (no
+     * queue), by the constants made here (not ahead), by the rows of a
+     * triangle not affine */
     struct hgl_ftex_chunk c;
     c.off = b->x0 - base;
-    hgl_ftex_setup_fields(f, &c);
+    c.affine = f->affine;
+    const bool chunk = !q || !f->pre || !f->affine;
+    if (chunk)
+        hgl_ftex_setup_fields(f, &c);
     __m256 rv[15], rv2[4];
     struct ftex_lanes va; /* (affine: the values the same in every row) */
     if (c.affine) {
         /* the constants once, and the rows' sp, tp, e[1], e[2] in rv[0 .. 3]
          * (and those of the second group in rv2) */
         __m256d vq, ve;
-        ftex_box_affine_rows(f, b, base + 0.5, &c, rv, &vq, &ve);
+        ftex_box_affine_rows(f, b, base + 0.5, chunk ? &c : NULL, &va, rv, &vq, &ve);
         if (two)
             ftex_affine_rows_at(f, b, base + HGL_CHUNK + 0.5, vq, ve, rv2);
-        const __m256 zero = _mm256_setzero_ps();
-        va = (struct ftex_lanes){.qp = zero, .S0 = _mm256_set1_ps(c.S0), .S1 = _mm256_set1_ps(c.S1),
-                                 .T0 = _mm256_set1_ps(c.T0), .T1 = _mm256_set1_ps(c.T1),
-                                 .Q0 = _mm256_set1_ps(c.Q0), .Q1 = _mm256_set1_ps(c.Q1),
-                                 .lam = _mm256_set1_ps(c.lam), .e = {zero, zero, zero},
-                                 .a = {_mm256_set1_ps(c.a[0]), _mm256_set1_ps(c.a[1]), _mm256_set1_ps(c.a[2])}};
     } else {
         c.lam = 0.0f; /* (not read: each pixel's is found) */
         __m128 lo[15], hi[15];
