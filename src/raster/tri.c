@@ -24,6 +24,10 @@
 #include <math.h>
 #include <string.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 _Static_assert(HGL_TILE_W % HGL_CHUNK == 0, "tiles cut no chunk of the pixel loop");
 
 /* What the pixel loop reads: the prepared triangle and where it goes. */
@@ -990,13 +994,38 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     /* hgl_prepare_attrs's colors and texture planes, as ftex_args has them */
     const int co = st->two_sided && !front ? 8 : 0;
     const float *c[3] = {vs[0]->attr + co, vs[1]->attr + co, vs[2]->attr + co};
+    struct hgl_ftex_args fa;
+#if defined(__SSE2__)
+    /* (the same: the colors' bits compared, the differences in float) */
+    const __m128 c0 = _mm_loadu_ps(c[0]), c1 = _mm_loadu_ps(c[1]), c2 = _mm_loadu_ps(c[2]);
+    const __m128i i0 = _mm_castps_si128(c0);
+    const bool smooth = !st->flat && _mm_movemask_epi8(_mm_and_si128(_mm_cmpeq_epi32(i0, _mm_castps_si128(c1)),
+                                                                      _mm_cmpeq_epi32(i0, _mm_castps_si128(c2)))) !=
+                                         0xffff;
+    if (smooth) {
+        _mm_storeu_ps(fa.c0, c0);
+        _mm_storeu_ps(fa.d1, _mm_sub_ps(c1, c0));
+        _mm_storeu_ps(fa.d2, _mm_sub_ps(c2, c0));
+    } else {
+        /* (three equal colors: the first, as the flat path takes it) */
+        _mm_storeu_ps(fa.c0, st->flat ? _mm_loadu_ps(vs[3]->attr + co) : c0);
+        _mm_storeu_ps(fa.d1, _mm_setzero_ps());
+        _mm_storeu_ps(fa.d2, _mm_setzero_ps());
+    }
+#else
     bool smooth = !st->flat;
     const struct hgl_rvertex *provoking = vs[3];
     if (smooth && memcmp(c[0], c[1], 4 * sizeof c[0][0]) == 0 && memcmp(c[0], c[2], 4 * sizeof c[0][0]) == 0) {
         smooth = false;
         provoking = vs[0];
     }
-    struct hgl_ftex_args fa;
+    for (int k = 0; k < 4; k++) {
+        const float a0 = smooth ? c[0][k] : provoking->attr[co + k];
+        fa.c0[k] = a0;
+        fa.d1[k] = smooth ? c[1][k] - a0 : 0.0f;
+        fa.d2[k] = smooth ? c[2][k] - a0 : 0.0f;
+    }
+#endif
     fa.sm = st->sampler;
     fa.S[0] = tq->S[0][lane];
     fa.S[1] = tq->S[1][lane];
@@ -1012,12 +1041,6 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     fa.ea = (e[0][2] + e[1][2]) + e[2][2];
     for (int k = 0; k < 3; k++)
         fa.a[k] = e[k][0];
-    for (int k = 0; k < 4; k++) {
-        const float a0 = smooth ? c[0][k] : provoking->attr[co + k];
-        fa.c0[k] = a0;
-        fa.d1[k] = smooth ? c[1][k] - a0 : 0.0f;
-        fa.d2[k] = smooth ? c[2][k] - a0 : 0.0f;
-    }
     fa.pre = fa.affine;
     if (fa.pre) {
         fa.vq = tq->vq[lane];

@@ -832,9 +832,12 @@ static void random_tris(unsigned seed, int n, float size, bool wild)
 /* n triangles of about px pixels across, every big_every-th one of 60 (in
  * one glBegin: parts drawn at once between the small ones), with texture
  * coordinates of varying spread (so that the levels of detail of
- * neighbours differ) and, with vary_w, a w of its own at each vertex. */
+ * neighbours differ) and, with vary_w, a w of its own at each vertex; in
+ * every third triangle of one in three seeds, one of the vertices after
+ * the first takes the first one's color (two colors equal, the third not). */
 static void mixed_tris(unsigned seed, int n, float px, int big_every, bool vary_w)
 {
+    float first[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     unsigned s = seed;
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < n; i++) {
@@ -846,6 +849,10 @@ static void mixed_tris(unsigned seed, int n, float px, int big_every, bool vary_
             float c[4];
             for (int j = 0; j < 4; j++)
                 c[j] = lcg(&s);
+            if (k == 0)
+                memcpy(first, c, sizeof c);
+            else if (seed % 3 == 0 && i % 3 == 0 && k == 1 + i / 3 % 2)
+                memcpy(c, first, sizeof c);
             glColor4fv(c);
             glTexCoord2f(u0 + (lcg(&s) - 0.5f) * ts, v0 + (lcg(&s) - 0.5f) * ts);
             const float x = cx + (lcg(&s) - 0.5f) * size * 2.0f / W;
