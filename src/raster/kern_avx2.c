@@ -1695,10 +1695,15 @@ AVX2 static bool tiny_avx2(const struct hgl_tiny_args *b, const struct hgl_depth
  * loads and stores), the same operations lane by lane as tiny_halves's;
  * smooth boxes take tiny_halves */
 
-/* Eight doubles of which lanes 0 .. 3 are lo and 4 .. 7 hi. */
-AVX512 __attribute__((always_inline)) static inline __m512d tiny_pair_pd(double lo, double hi)
+/* A plane's y coefficient yb times each row's y + 1/2 and its constant c
+ * added, rows y0 .. y0 + 7 a lane each (the rows' values of every stage,
+ * yb (y + 1/2) + c, the same operations lane by lane as each row's). */
+AVX512 __attribute__((always_inline)) static inline __m512d tiny_rows_pd(int y0, double yb, double c)
 {
-    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_set1_pd(lo)), _mm256_set1_pd(hi), 1);
+    const __m512d py = _mm512_add_pd(
+        _mm512_cvtepi32_pd(_mm256_add_epi32(_mm256_set1_epi32(y0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7))),
+        _mm512_set1_pd(0.5));
+    return _mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(yb), py), _mm512_set1_pd(c));
 }
 
 /* tiny_avx512_body of a box at most four pixels wide: two rows a vector,
@@ -1717,13 +1722,17 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
         ax[k] = _mm512_mul_pd(_mm512_set1_pd(b->e[k][0]), px);
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H + 1], any = 0;
-    for (int j = 0; j < b->h; j += 2) {
-        const double py0 = (double)(b->y0 + j) + 0.5, py1 = (double)(b->y0 + j + 1) + 0.5;
+    /* (each row's values, then rows j and j + 1 of them into the halves) */
+    __m512d R[3];
+    for (int k = 0; k < 3; k++)
+        R[k] = tiny_rows_pd(b->y0, b->e[k][1], b->e[k][2]);
+    const __m512i two = _mm512_set1_epi64(2);
+    __m512i at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
+    for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
         const unsigned lanes = j + 1 < b->h ? cols | cols << 4 : cols;
         __mmask8 in = 0xff, out = 0;
         for (int k = 0; k < 3; k++) {
-            const __m512d E =
-                _mm512_add_pd(ax[k], tiny_pair_pd(b->e[k][1] * py0 + b->e[k][2], b->e[k][1] * py1 + b->e[k][2]));
+            const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
             in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
             out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
         }
@@ -1741,18 +1750,16 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
     const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
     const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
     const __m256i zmax = _mm256_set1_epi32((int)d->max);
-    for (int j = 0; j < b->h; j += 2) {
+    const __m512d RZ = tiny_rows_pd(b->y0, b->z[1], b->z[2]);
+    at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
+    for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
         const __mmask8 r0 = (__mmask8)rows[j], r1 = (__mmask8)rows[j + 1];
         if (!(r0 | r1))
             continue;
-        const double py0 = (b->y0 + j) + 0.5, py1 = (b->y0 + j + 1) + 0.5;
         uint32_t *z0 = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
         uint32_t *z1 = j + 1 < b->h ? z0 + stride : z0; /* (read and written only where r1 has a pixel) */
         const __m512d v = _mm512_add_pd(
-            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, tiny_pair_pd(b->z[1] * py0 + b->z[2],
-                                                                         b->z[1] * py1 + b->z[2])),
-                                        scale),
-                          offset),
+            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_permutexvar_pd(at, RZ)), scale), offset),
             toffset);
         const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
         const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
@@ -1793,11 +1800,14 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
      * the rows before anything is written */
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H], any = 0;
+    __m512d R[3]; /* (each row's values, row j's into every lane) */
+    for (int k = 0; k < 3; k++)
+        R[k] = tiny_rows_pd(b->y0, b->e[k][1], b->e[k][2]);
     for (int j = 0; j < b->h; j++) {
-        const double py = (double)(b->y0 + j) + 0.5;
+        const __m512i at = _mm512_set1_epi64(j);
         __mmask8 in = 0xff, out = 0;
         for (int k = 0; k < 3; k++) {
-            const __m512d E = _mm512_add_pd(ax[k], _mm512_set1_pd(b->e[k][1] * py + b->e[k][2]));
+            const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
             in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
             out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
         }
@@ -1816,15 +1826,16 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
     const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
     const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
     const __m256i zmax = _mm256_set1_epi32((int)d->max);
+    const __m512d RZ = tiny_rows_pd(b->y0, b->z[1], b->z[2]);
     for (int j = 0; j < b->h; j++) {
         const __mmask8 row = (__mmask8)rows[j];
         if (!row)
             continue;
-        const double py = (b->y0 + j) + 0.5;
         uint32_t *zrow = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
-        const double rz = b->z[1] * py + b->z[2];
         const __m512d v = _mm512_add_pd(
-            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_set1_pd(rz)), scale), offset), toffset);
+            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_permutexvar_pd(_mm512_set1_epi64(j), RZ)), scale),
+                          offset),
+            toffset);
         const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
         const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
         const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
