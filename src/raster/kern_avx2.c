@@ -1576,7 +1576,7 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
     for (int h = 0; h < halves; h++) {
         px[h] = _mm256_add_pd(_mm256_set1_pd((double)(b->x0 + 4 * h)), step);
         for (int k = 0; k < 3; k++)
-            ax[h][k] = _mm256_mul_pd(_mm256_set1_pd(b->e[k][0]), px[h]);
+            ax[h][k] = _mm256_mul_pd(_mm256_set1_pd(hgl_tiny_e(b, k, 0)), px[h]);
     }
     /* the coverage of every row first (each row's values at x = 0 kept:
      * its color's edge values are these again) */
@@ -1585,8 +1585,8 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
     for (int j0 = 0; j0 < b->h; j0 += 4) {
         const __m256d py = _mm256_add_pd(_mm256_set1_pd((double)(b->y0 + j0)), step);
         for (int k = 0; k < 3; k++)
-            _mm256_storeu_pd(r[k] + j0, _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(b->e[k][1]), py),
-                                                      _mm256_set1_pd(b->e[k][2])));
+            _mm256_storeu_pd(r[k] + j0, _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(hgl_tiny_e(b, k, 1)), py),
+                                                      _mm256_set1_pd(hgl_tiny_e(b, k, 2))));
     }
     unsigned rows[HGL_TINY_H], any = 0;
     for (int j = 0; j < b->h; j++) {
@@ -1595,8 +1595,8 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
             __m256d in = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), out = _mm256_setzero_pd();
             for (int k = 0; k < 3; k++) {
                 const __m256d E = _mm256_add_pd(ax[h][k], _mm256_set1_pd(r[k][j]));
-                in = _mm256_and_pd(in, _mm256_cmp_pd(E, _mm256_set1_pd(b->band[k]), _CMP_GT_OQ));
-                out = _mm256_or_pd(out, _mm256_cmp_pd(E, _mm256_set1_pd(-b->band[k]), _CMP_LT_OQ));
+                in = _mm256_and_pd(in, _mm256_cmp_pd(E, _mm256_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ));
+                out = _mm256_or_pd(out, _mm256_cmp_pd(E, _mm256_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ));
             }
             mi |= (unsigned)_mm256_movemask_pd(in) << (4 * h);
             mo |= (unsigned)_mm256_movemask_pd(out) << (4 * h);
@@ -1618,7 +1618,7 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
         const size_t at = (size_t)(b->y0 + j) * stride + (size_t)b->x0;
         uint32_t *zrow = zbuf + at;
         /* the depth stage (depth_avx2's operations) */
-        const double rz = b->z[1] * py + b->z[2];
+        const double rz = hgl_tiny_z(b, 1) * py + hgl_tiny_z(b, 2);
         uint32_t zv[8];
         __m128i zq[2];
         unsigned ok = 0;
@@ -1626,7 +1626,7 @@ tiny_halves(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint3
             zq[h] = _mm_setzero_si128();
             if (!(row >> (4 * h) & 15u))
                 continue;
-            const __m128i z = depth_values4(d, _mm256_mul_pd(_mm256_set1_pd(b->z[0]), px[h]), rz);
+            const __m128i z = depth_values4(d, _mm256_mul_pd(_mm256_set1_pd(hgl_tiny_z(b, 0)), px[h]), rz);
             const int n = b->w - 4 * h < 4 ? b->w - 4 * h : 4;
             const __m128i m = depth_pass4(d, z, tiny_load(zrow + 4 * h, n));
             ok |= (unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)) << (4 * h);
@@ -1719,13 +1719,13 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
                                      _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 0.5, 1.5, 2.5, 3.5));
     __m512d ax[3];
     for (int k = 0; k < 3; k++)
-        ax[k] = _mm512_mul_pd(_mm512_set1_pd(b->e[k][0]), px);
+        ax[k] = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_e(b, k, 0)), px);
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H + 1], any = 0;
     /* (each row's values, then rows j and j + 1 of them into the halves) */
     __m512d R[3];
     for (int k = 0; k < 3; k++)
-        R[k] = tiny_rows_pd(b->y0, b->e[k][1], b->e[k][2]);
+        R[k] = tiny_rows_pd(b->y0, hgl_tiny_e(b, k, 1), hgl_tiny_e(b, k, 2));
     const __m512i two = _mm512_set1_epi64(2);
     __m512i at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
     for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
@@ -1733,8 +1733,8 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
         __mmask8 in = 0xff, out = 0;
         for (int k = 0; k < 3; k++) {
             const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
-            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
-            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
+            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ);
+            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ);
         }
         if (~(unsigned)(in | out) & lanes)
             return false;
@@ -1746,11 +1746,11 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
         pass[j] = 0;
     if (!any)
         return true;
-    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(b->z[0]), px);
+    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_z(b, 0)), px);
     const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
     const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
     const __m256i zmax = _mm256_set1_epi32((int)d->max);
-    const __m512d RZ = tiny_rows_pd(b->y0, b->z[1], b->z[2]);
+    const __m512d RZ = tiny_rows_pd(b->y0, hgl_tiny_z(b, 1), hgl_tiny_z(b, 2));
     at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
     for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
         const __mmask8 r0 = (__mmask8)rows[j], r1 = (__mmask8)rows[j + 1];
@@ -1795,21 +1795,21 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
                                      _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
     __m512d ax[3];
     for (int k = 0; k < 3; k++)
-        ax[k] = _mm512_mul_pd(_mm512_set1_pd(b->e[k][0]), px);
+        ax[k] = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_e(b, k, 0)), px);
     /* the coverage of every row first: a pixel in doubt sends the box to
      * the rows before anything is written */
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H], any = 0;
     __m512d R[3]; /* (each row's values, row j's into every lane) */
     for (int k = 0; k < 3; k++)
-        R[k] = tiny_rows_pd(b->y0, b->e[k][1], b->e[k][2]);
+        R[k] = tiny_rows_pd(b->y0, hgl_tiny_e(b, k, 1), hgl_tiny_e(b, k, 2));
     for (int j = 0; j < b->h; j++) {
         const __m512i at = _mm512_set1_epi64(j);
         __mmask8 in = 0xff, out = 0;
         for (int k = 0; k < 3; k++) {
             const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
-            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(b->band[k]), _CMP_GT_OQ);
-            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-b->band[k]), _CMP_LT_OQ);
+            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ);
+            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ);
         }
         if (~(unsigned)(in | out) & cols)
             return false;
@@ -1822,11 +1822,11 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
         return true;
     /* the depth stage (depth_values4's and depth_pass4's operations),
      * reading and writing only the row's passing pixels */
-    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(b->z[0]), px);
+    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_z(b, 0)), px);
     const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
     const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
     const __m256i zmax = _mm256_set1_epi32((int)d->max);
-    const __m512d RZ = tiny_rows_pd(b->y0, b->z[1], b->z[2]);
+    const __m512d RZ = tiny_rows_pd(b->y0, hgl_tiny_z(b, 1), hgl_tiny_z(b, 2));
     for (int j = 0; j < b->h; j++) {
         const __mmask8 row = (__mmask8)rows[j];
         if (!row)

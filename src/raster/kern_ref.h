@@ -95,16 +95,16 @@ static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_
     if (c)
         cr = *c;
     struct hgl_depth_args dr = *d;
-    dr.za = b->z[0];
+    dr.za = hgl_tiny_z(b, 0);
     for (int k = 0; k < 3; k++) {
-        cv.a[k] = cr.a[k] = b->e[k][0];
-        cv.band[k] = b->band[k];
+        cv.a[k] = cr.a[k] = hgl_tiny_e(b, k, 0);
+        cv.band[k] = hgl_tiny_band(b, k);
     }
     unsigned in[HGL_TINY_H];
     for (int j = 0; j < b->h; j++) {
         const double py = (b->y0 + j) + 0.5;
         for (int k = 0; k < 3; k++)
-            cv.r[k] = b->e[k][1] * py + b->e[k][2];
+            cv.r[k] = hgl_tiny_e(b, k, 1) * py + hgl_tiny_e(b, k, 2);
         in[j] = 0;
         for (int i = 0; i < b->w; i++) {
             const unsigned v = hgl_ref_cov(&cv, b->x0 + i);
@@ -118,9 +118,9 @@ static inline bool hgl_ref_tiny(const struct hgl_tiny_args *b, const struct hgl_
         if (!in[j])
             continue;
         const double py = (b->y0 + j) + 0.5;
-        dr.rz = b->z[1] * py + b->z[2];
+        dr.rz = hgl_tiny_z(b, 1) * py + hgl_tiny_z(b, 2);
         for (int k = 0; k < 3; k++)
-            cr.r[k] = b->e[k][1] * py + b->e[k][2];
+            cr.r[k] = hgl_tiny_e(b, k, 1) * py + hgl_tiny_e(b, k, 2);
         const size_t row = (size_t)(b->y0 + j) * stride;
         for (int i = 0; i < b->w; i++)
             if ((in[j] >> i & 1u) && hgl_ref_depth(&dr, b->x0 + i, zbuf + row)) {

@@ -170,9 +170,24 @@ struct hgl_ftex_queue {
 #define HGL_TINY_H 8
 struct hgl_tiny_args {
     int x0, y0, w, h;
-    const double (*e)[3];
-    const double *band, *z;
+    /* e[k][u] at e[(3 k + u) step], band[k] at band[k step], z[u] at
+     * z[u step] (step 1 for arrays of their own; 4 for a lane of a group's
+     * set-ups, hgl_box_quad, read where it is) */
+    const double *e, *band, *z;
+    int step;
 };
+static inline double hgl_tiny_e(const struct hgl_tiny_args *b, int k, int u)
+{
+    return b->e[(3 * k + u) * b->step];
+}
+static inline double hgl_tiny_band(const struct hgl_tiny_args *b, int k)
+{
+    return b->band[k * b->step];
+}
+static inline double hgl_tiny_z(const struct hgl_tiny_args *b, int u)
+{
+    return b->z[u * b->step];
+}
 
 struct hgl_kernels {
     const char *name;

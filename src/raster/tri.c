@@ -931,8 +931,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         da.toffset = tri->depth_offset;
         dp = &da;
     }
-    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0,
-                                    (const double(*)[3])tri->e, tri->band, tri->zplane};
+    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, &tri->e[0][0], tri->band, tri->zplane, 1};
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
     if (!pl->tiny_tex) {
@@ -975,18 +974,16 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     const bool front = (q->det[lane] > 0.0) == st->front_is_ccw;
     if (((st->cull & HGL_CULL_FRONT) && front) || ((st->cull & HGL_CULL_BACK) && !front))
         return HGL_QUAD_CULLED;
-    double e[3][3], band[3], zplane[3];
-    for (int i = 0; i < 3; i++) {
-        for (int k = 0; k < 3; k++)
-            e[i][k] = q->es[i][k][lane];
-        band[i] = q->band[i][lane];
-        zplane[i] = q->zplane[i][lane];
-    }
     struct hgl_framebuffer *fb = pl->fb;
     const unsigned touch = fb->pend_any ? pl->touch : 0u;
     if (fb->pend_any & touch)
         resolve_rect(fb, r, touch);
-    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, (const double(*)[3])e, band, zplane};
+    /* (the lane's edges, bands and depth plane read where they are) */
+    const struct hgl_tiny_args b = {r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, &q->es[0][0][lane], &q->band[0][lane],
+                                    &q->zplane[0][lane], 4};
+    _Static_assert(sizeof q->es[0][0] == 4 * sizeof(double) && sizeof q->band[0] == 4 * sizeof(double) &&
+                       sizeof q->zplane[0] == 4 * sizeof(double),
+                   "a lane's values four apart");
     unsigned pass[HGL_TINY_H];
     const size_t stride = (size_t)fb->width;
     if (!pl->k->tiny(&b, &pl->da, fb->depth, NULL, NULL, stride, pass))
@@ -1038,9 +1035,9 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     fa.affine = vs[0]->clip[3] == vs[1]->clip[3] && vs[1]->clip[3] == vs[2]->clip[3] &&
                 vs[0]->attr[7] == vs[1]->attr[7] && vs[1]->attr[7] == vs[2]->attr[7];
     fa.qa = tq->Q[2][lane];
-    fa.ea = (e[0][2] + e[1][2]) + e[2][2];
+    fa.ea = (q->es[0][2][lane] + q->es[1][2][lane]) + q->es[2][2][lane];
     for (int k = 0; k < 3; k++)
-        fa.a[k] = e[k][0];
+        fa.a[k] = q->es[k][0][lane];
     fa.pre = fa.affine;
     if (fa.pre) {
         fa.vq = tq->vq[lane];
@@ -1050,7 +1047,8 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
         fa.plam = tq->lam[lane];
     }
     const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, tq->S[2][lane], tq->T[2][lane], tq->Q[2][lane],
-                                    {e[0][1], e[1][1], e[2][1]}, {e[0][2], e[1][2], e[2][2]}};
+                                    {q->es[0][1][lane], q->es[1][1][lane], q->es[2][1][lane]},
+                                    {q->es[0][2][lane], q->es[1][2][lane], q->es[2][2][lane]}};
     pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
     return HGL_QUAD_DRAWN;
 }

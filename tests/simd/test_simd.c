@@ -198,9 +198,27 @@ static void check_tiny(const struct hgl_kernels *k)
         z[0] = val(1e-2);
         z[1] = val(1e-2);
         z[2] = next() % 8 ? urand() * 2.0 - 1.0 : val(2.0);
-        b.e = (const double(*)[3])e;
-        b.band = band;
-        b.z = z;
+        /* (every other box's values a lane of a group's, four apart) */
+        double lanes[15][4];
+        const int lane = (int)(next() % 4);
+        for (int i = 0; i < 3; i++) {
+            for (int u = 0; u < 3; u++)
+                lanes[3 * i + u][lane] = e[i][u];
+            lanes[9 + i][lane] = band[i];
+            lanes[12 + i][lane] = z[i];
+        }
+        const bool strided = it / 2 % 2;
+        b.e = strided ? &lanes[0][lane] : &e[0][0];
+        b.band = strided ? &lanes[9][lane] : band;
+        b.z = strided ? &lanes[12][lane] : z;
+        b.step = strided ? 4 : 1;
+        /* (the plain C stage with the values in arrays of their own: the
+         * reference for both ways of reading them) */
+        struct hgl_tiny_args bc = b;
+        bc.e = &e[0][0];
+        bc.band = band;
+        bc.z = z;
+        bc.step = 1;
         const uint32_t max = it % 2 ? 0xffffffu : 0xffffu;
         const struct hgl_depth_args d = depth_args(it, max, 0.0, 0.0, next() % 4 != 0);
         struct hgl_color_args a;
@@ -224,7 +242,7 @@ static void check_tiny(const struct hgl_kernels *k)
         /* (a quarter of them without the color stage) */
         const struct hgl_color_args *ap = it % 4 == 3 ? NULL : &a;
         unsigned pw[HGL_TINY_H], pg[HGL_TINY_H];
-        const bool rw = c->tiny(&b, &d, zw, ap, cw, ZW, pw), rg = k->tiny(&b, &d, zg, ap, cg, ZW, pg);
+        const bool rw = c->tiny(&bc, &d, zw, ap, cw, ZW, pw), rg = k->tiny(&b, &d, zg, ap, cg, ZW, pg);
         if (rw)
             assert_memory_equal(pw, pg, (size_t)b.h * sizeof pw[0]);
         assert_int_equal(rw, rg);
