@@ -1706,6 +1706,65 @@ AVX512 __attribute__((always_inline)) static inline __m512d tiny_rows_pd(int y0,
     return _mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(yb), py), _mm512_set1_pd(c));
 }
 
+/* The edges' x terms at lane l's pixel, column x0 + off[l] (ax), and all
+ * eight rows' values (R). */
+AVX512 __attribute__((always_inline)) static inline __m512d tiny_edges_setup8(const struct hgl_tiny_args *b,
+                                                                           __m512d off, __m512d ax[3],
+                                                                           __m512d R[3])
+{
+    const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0), off);
+    for (int k = 0; k < 3; k++) {
+        ax[k] = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_e(b, k, 0)), px);
+        R[k] = tiny_rows_pd(b->y0, hgl_tiny_e(b, k, 1), hgl_tiny_e(b, k, 2));
+    }
+    return px;
+}
+
+/* The depth plane's x terms at the lanes' pixels px (*zx), and its eight
+ * rows' values. */
+AVX512 __attribute__((always_inline)) static inline __m512d tiny_depth_setup8(const struct hgl_tiny_args *b,
+                                                                           __m512d px, __m512d *zx)
+{
+    *zx = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_z(b, 0)), px);
+    return tiny_rows_pd(b->y0, hgl_tiny_z(b, 1), hgl_tiny_z(b, 2));
+}
+
+/* The three edges' coverage tests at lane l's pixel of row at[l] (of the
+ * rows' values R): in, where every edge is beyond its band inside; out,
+ * where one is beyond it outside. */
+AVX512 __attribute__((always_inline)) static inline void
+tiny_edges8(const struct hgl_tiny_args *b, const __m512d ax[3], const __m512d R[3], __m512i at, __mmask8 *in,
+            __mmask8 *out)
+{
+    *in = 0xff;
+    *out = 0;
+    for (int k = 0; k < 3; k++) {
+        const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
+        *in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ);
+        *out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ);
+    }
+}
+
+/* The depth stage's values at lane l's pixel of row at[l] (zx: the
+ * plane's x terms, RZ the rows' values; depth_values4's operations), and
+ * which of them pass against the stored ones. */
+AVX512 __attribute__((always_inline)) static inline __m256i
+tiny_depth8(const struct hgl_depth_args *d, __m512d zx, __m512d RZ, __m512i at, __m256i stored, __mmask8 *ok)
+{
+    const __m512d v = _mm512_add_pd(
+        _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_permutexvar_pd(at, RZ)), _mm512_set1_pd(d->scale)),
+                      _mm512_set1_pd(d->offset)),
+        _mm512_set1_pd(d->toffset));
+    const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, _mm512_set1_pd(d->dmax)), _mm512_set1_pd(0.5)));
+    const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
+    const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
+    const __m256i z = _mm256_mask_mov_epi32(_mm256_maskz_mov_epi32(gt0, t), ge1, _mm256_set1_epi32((int)d->max));
+    *ok = (__mmask8)((d->func & 1 ? _mm256_cmplt_epu32_mask(z, stored) : 0) |
+                     (d->func & 2 ? _mm256_cmpeq_epu32_mask(z, stored) : 0) |
+                     (d->func & 4 ? _mm256_cmpgt_epu32_mask(z, stored) : 0));
+    return z;
+}
+
 /* tiny_avx512_body of a box at most four pixels wide: two rows a vector,
  * row j in lanes 0 .. 3 and row j + 1 in lanes 4 .. 7 (the last row of an
  * odd count alone), each lane's operations those of its row's lane in
@@ -1715,42 +1774,28 @@ AVX512 __attribute__((always_inline)) static inline bool
 tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, uint32_t *zbuf,
                   size_t stride, unsigned *pass)
 {
-    const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0),
-                                     _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 0.5, 1.5, 2.5, 3.5));
-    __m512d ax[3];
-    for (int k = 0; k < 3; k++)
-        ax[k] = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_e(b, k, 0)), px);
+    /* (each row's values, then rows j and j + 1 of them into the halves) */
+    __m512d ax[3], R[3];
+    const __m512d px = tiny_edges_setup8(b, _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 0.5, 1.5, 2.5, 3.5), ax, R);
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H + 1], any = 0;
-    /* (each row's values, then rows j and j + 1 of them into the halves) */
-    __m512d R[3];
-    for (int k = 0; k < 3; k++)
-        R[k] = tiny_rows_pd(b->y0, hgl_tiny_e(b, k, 1), hgl_tiny_e(b, k, 2));
     const __m512i two = _mm512_set1_epi64(2);
     __m512i at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
     for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
         const unsigned lanes = j + 1 < b->h ? cols | cols << 4 : cols;
-        __mmask8 in = 0xff, out = 0;
-        for (int k = 0; k < 3; k++) {
-            const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
-            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ);
-            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ);
-        }
+        __mmask8 in, out;
+        tiny_edges8(b, ax, R, at, &in, &out);
         if (~(unsigned)(in | out) & lanes)
             return false;
         rows[j] = in & cols;
         rows[j + 1] = in >> 4 & cols & lanes >> 4;
         any |= rows[j] | rows[j + 1];
     }
-    for (int j = 0; j < b->h; j++)
-        pass[j] = 0;
+    memset(pass, 0, (size_t)b->h * sizeof *pass);
     if (!any)
         return true;
-    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_z(b, 0)), px);
-    const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
-    const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
-    const __m256i zmax = _mm256_set1_epi32((int)d->max);
-    const __m512d RZ = tiny_rows_pd(b->y0, hgl_tiny_z(b, 1), hgl_tiny_z(b, 2));
+    __m512d zx;
+    const __m512d RZ = tiny_depth_setup8(b, px, &zx);
     at = _mm512_setr_epi64(0, 0, 0, 0, 1, 1, 1, 1);
     for (int j = 0; j < b->h; j += 2, at = _mm512_add_epi64(at, two)) {
         const __mmask8 r0 = (__mmask8)rows[j], r1 = (__mmask8)rows[j + 1];
@@ -1758,18 +1803,10 @@ tiny_avx512_pairs(const struct hgl_tiny_args *b, const struct hgl_depth_args *d,
             continue;
         uint32_t *z0 = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
         uint32_t *z1 = j + 1 < b->h ? z0 + stride : z0; /* (read and written only where r1 has a pixel) */
-        const __m512d v = _mm512_add_pd(
-            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_permutexvar_pd(at, RZ)), scale), offset),
-            toffset);
-        const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
-        const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
-        const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
-        const __m256i z = _mm256_mask_mov_epi32(_mm256_maskz_mov_epi32(gt0, t), ge1, zmax);
         const __m256i stored = _mm256_inserti128_si256(_mm256_castsi128_si256(_mm_maskz_loadu_epi32(r0, z0)),
                                                        _mm_maskz_loadu_epi32(r1, z1), 1);
-        const __mmask8 ok = (__mmask8)((d->func & 1 ? _mm256_cmplt_epu32_mask(z, stored) : 0) |
-                                       (d->func & 2 ? _mm256_cmpeq_epu32_mask(z, stored) : 0) |
-                                       (d->func & 4 ? _mm256_cmpgt_epu32_mask(z, stored) : 0));
+        __mmask8 ok;
+        const __m256i z = tiny_depth8(d, zx, RZ, at, stored, &ok);
         const __mmask8 p0 = r0 & ok, p1 = r1 & (__mmask8)(ok >> 4);
         pass[j] = p0;
         if (j + 1 < b->h)
@@ -1791,59 +1828,35 @@ tiny_avx512_body(const struct hgl_tiny_args *b, const struct hgl_depth_args *d, 
                         : tiny_halves(b, d, zbuf, c, rgba, stride, pass, 1);
     if (b->w <= 4)
         return tiny_avx512_pairs(b, d, zbuf, stride, pass);
-    const __m512d px = _mm512_add_pd(_mm512_set1_pd((double)b->x0),
-                                     _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5));
-    __m512d ax[3];
-    for (int k = 0; k < 3; k++)
-        ax[k] = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_e(b, k, 0)), px);
+    /* (each row's values, row j's into every lane) */
+    __m512d ax[3], R[3];
+    const __m512d px = tiny_edges_setup8(b, _mm512_setr_pd(0.5, 1.5, 2.5, 3.5, 4.5, 5.5, 6.5, 7.5), ax, R);
     /* the coverage of every row first: a pixel in doubt sends the box to
      * the rows before anything is written */
     const unsigned cols = (1u << b->w) - 1u;
     unsigned rows[HGL_TINY_H], any = 0;
-    __m512d R[3]; /* (each row's values, row j's into every lane) */
-    for (int k = 0; k < 3; k++)
-        R[k] = tiny_rows_pd(b->y0, hgl_tiny_e(b, k, 1), hgl_tiny_e(b, k, 2));
     for (int j = 0; j < b->h; j++) {
-        const __m512i at = _mm512_set1_epi64(j);
-        __mmask8 in = 0xff, out = 0;
-        for (int k = 0; k < 3; k++) {
-            const __m512d E = _mm512_add_pd(ax[k], _mm512_permutexvar_pd(at, R[k]));
-            in &= _mm512_cmp_pd_mask(E, _mm512_set1_pd(hgl_tiny_band(b, k)), _CMP_GT_OQ);
-            out |= _mm512_cmp_pd_mask(E, _mm512_set1_pd(-hgl_tiny_band(b, k)), _CMP_LT_OQ);
-        }
+        __mmask8 in, out;
+        tiny_edges8(b, ax, R, _mm512_set1_epi64(j), &in, &out);
         if (~(unsigned)(in | out) & cols)
             return false;
         rows[j] = in & cols;
         any |= rows[j];
     }
-    for (int j = 0; j < b->h; j++)
-        pass[j] = 0;
+    memset(pass, 0, (size_t)b->h * sizeof *pass);
     if (!any)
         return true;
     /* the depth stage (depth_values4's and depth_pass4's operations),
      * reading and writing only the row's passing pixels */
-    const __m512d zx = _mm512_mul_pd(_mm512_set1_pd(hgl_tiny_z(b, 0)), px);
-    const __m512d scale = _mm512_set1_pd(d->scale), offset = _mm512_set1_pd(d->offset);
-    const __m512d toffset = _mm512_set1_pd(d->toffset), dmax = _mm512_set1_pd(d->dmax);
-    const __m256i zmax = _mm256_set1_epi32((int)d->max);
-    const __m512d RZ = tiny_rows_pd(b->y0, hgl_tiny_z(b, 1), hgl_tiny_z(b, 2));
+    __m512d zx;
+    const __m512d RZ = tiny_depth_setup8(b, px, &zx);
     for (int j = 0; j < b->h; j++) {
         const __mmask8 row = (__mmask8)rows[j];
         if (!row)
             continue;
         uint32_t *zrow = zbuf + (size_t)(b->y0 + j) * stride + (size_t)b->x0;
-        const __m512d v = _mm512_add_pd(
-            _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(zx, _mm512_permutexvar_pd(_mm512_set1_epi64(j), RZ)), scale),
-                          offset),
-            toffset);
-        const __m256i t = _mm512_cvttpd_epi32(_mm512_add_pd(_mm512_mul_pd(v, dmax), _mm512_set1_pd(0.5)));
-        const __mmask8 gt0 = _mm512_cmp_pd_mask(v, _mm512_setzero_pd(), _CMP_GT_OQ);
-        const __mmask8 ge1 = _mm512_cmp_pd_mask(v, _mm512_set1_pd(1.0), _CMP_GE_OQ);
-        const __m256i z = _mm256_mask_mov_epi32(_mm256_maskz_mov_epi32(gt0, t), ge1, zmax);
-        const __m256i stored = _mm256_maskz_loadu_epi32(row, zrow);
-        const __mmask8 ok = (__mmask8)((d->func & 1 ? _mm256_cmplt_epu32_mask(z, stored) : 0) |
-                                       (d->func & 2 ? _mm256_cmpeq_epu32_mask(z, stored) : 0) |
-                                       (d->func & 4 ? _mm256_cmpgt_epu32_mask(z, stored) : 0));
+        __mmask8 ok;
+        const __m256i z = tiny_depth8(d, zx, RZ, _mm512_set1_epi64(j), _mm256_maskz_loadu_epi32(row, zrow), &ok);
         pass[j] = row & ok;
         if (d->write)
             _mm256_mask_storeu_epi32(zrow, row & ok, z);
