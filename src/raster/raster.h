@@ -174,6 +174,14 @@ struct hgl_tri_setup {
     double clip[HGL_MAX_CLIP_PLANES][3]; /* sum (plane . v_i) e_i: >= 0 inside */
 };
 
+/* The facing of a triangle of determinant det (not 0) under st: *front,
+ * and false when that face is culled. */
+static inline bool hgl_facing_kept(const struct hgl_raster_state *st, double det, bool *front)
+{
+    *front = (det > 0.0) == st->front_is_ccw;
+    return !(((st->cull & HGL_CULL_FRONT) && *front) || ((st->cull & HGL_CULL_BACK) && !*front));
+}
+
 /* Fold the viewport into a clip-space vertex: out = (X, Y, w). */
 void hgl_fold_vertex(const struct hgl_raster_state *st, const float clip[4], double out[3]);
 

@@ -276,9 +276,7 @@ static bool setup_edges(const struct hgl_raster_state *st, struct hgl_tri_setup 
 /* The facing from tri->det, which is not 0; false when culled. */
 static bool facing_kept(const struct hgl_raster_state *st, struct hgl_tri_setup *tri)
 {
-    tri->front = (tri->det > 0.0) == st->front_is_ccw;
-    return !(((st->cull & HGL_CULL_FRONT) && tri->front) ||
-             ((st->cull & HGL_CULL_BACK) && !tri->front));
+    return hgl_facing_kept(st, tri->det, &tri->front);
 }
 
 bool hgl_setup_box(const struct hgl_raster_state *st, const struct hgl_rvertex *v0,

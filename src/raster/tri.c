@@ -310,6 +310,50 @@ static inline void color_deltas(const struct hgl_prepared *p, struct hgl_color_a
     }
 }
 
+/* Are a triangle's three colors (four floats each) the same, bit for bit?
+ * (Then they interpolate to themselves, and the flat path draws it.) */
+static inline bool colors_equal3(const float *c0, const float *c1, const float *c2)
+{
+#if defined(__SSE2__)
+    const __m128i i0 = _mm_loadu_si128((const __m128i *)(const void *)c0);
+    const __m128i i1 = _mm_loadu_si128((const __m128i *)(const void *)c1);
+    const __m128i i2 = _mm_loadu_si128((const __m128i *)(const void *)c2);
+    return _mm_movemask_epi8(_mm_and_si128(_mm_cmpeq_epi32(i0, i1), _mm_cmpeq_epi32(i0, i2))) == 0xffff;
+#else
+    return memcmp(c0, c1, 4 * sizeof *c0) == 0 && memcmp(c0, c2, 4 * sizeof *c0) == 0;
+#endif
+}
+
+/* Are w and q the same at a triangle's three vertices? (Then the sum of
+ * the edge functions is det / w throughout, and Q is q times it: its
+ * texture coordinates are affine on screen.) */
+static inline bool tex_affine3(const struct hgl_rvertex *v0, const struct hgl_rvertex *v1,
+                               const struct hgl_rvertex *v2)
+{
+    return v0->clip[3] == v1->clip[3] && v1->clip[3] == v2->clip[3] && v0->attr[7] == v1->attr[7] &&
+           v1->attr[7] == v2->attr[7];
+}
+
+/* The float texture stage's colors: smooth, c0 and the differences of c1
+ * and c2 from it (in float); else flat's, with no differences. */
+static inline void ftex_colors(struct hgl_ftex_args *fa, bool smooth, const float *c0, const float *c1,
+                               const float *c2, const float *flat)
+{
+#if defined(__SSE2__)
+    const __m128 a0 = _mm_loadu_ps(smooth ? c0 : flat), zero = _mm_setzero_ps();
+    _mm_storeu_ps(fa->c0, a0);
+    _mm_storeu_ps(fa->d1, smooth ? _mm_sub_ps(_mm_loadu_ps(c1), a0) : zero);
+    _mm_storeu_ps(fa->d2, smooth ? _mm_sub_ps(_mm_loadu_ps(c2), a0) : zero);
+#else
+    for (int k = 0; k < 4; k++) {
+        const float a0 = smooth ? c0[k] : flat[k];
+        fa->c0[k] = a0;
+        fa->d1[k] = smooth ? c1[k] - a0 : 0.0f;
+        fa->d2[k] = smooth ? c2[k] - a0 : 0.0f;
+    }
+#endif
+}
+
 /* The float texture stage's arguments for triangle p but the row's. */
 static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl_prepared *p,
                              bool smooth, struct hgl_ftex_args *fa)
@@ -328,12 +372,10 @@ static inline void ftex_args(const struct hgl_raster_state *st, const struct hgl
     fa->ea = (p->tri.e[0][2] + p->tri.e[1][2]) + p->tri.e[2][2];
     for (int k = 0; k < 3; k++)
         fa->a[k] = p->tri.e[k][0];
-    for (int k = 0; k < 4; k++) {
-        const float a0 = smooth ? p->color[0][k] : (float)p->flat_color[k];
-        fa->c0[k] = a0;
-        fa->d1[k] = smooth ? p->color[1][k] - a0 : 0.0f;
-        fa->d2[k] = smooth ? p->color[2][k] - a0 : 0.0f;
-    }
+    float flat[4];
+    for (int k = 0; k < 4; k++)
+        flat[k] = (float)p->flat_color[k];
+    ftex_colors(fa, smooth, p->color[0], p->color[1], p->color[2], flat);
     fa->pre = p->ftex_pre;
     if (p->ftex_pre) {
         fa->vq = p->vq;
@@ -624,9 +666,7 @@ void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvert
     if (smooth) {
         for (int i = 0; i < 3; i++)
             memcpy(p->color[i], vs[i]->attr + co, sizeof p->color[i]);
-        /* Three equal colors interpolate to themselves: take the flat path. */
-        if (memcmp(v0->attr + co, v1->attr + co, 4 * sizeof v0->attr[0]) == 0 &&
-            memcmp(v0->attr + co, v2->attr + co, 4 * sizeof v0->attr[0]) == 0) {
+        if (colors_equal3(v0->attr + co, v1->attr + co, v2->attr + co)) {
             smooth = false;
             provoking = v0;
         }
@@ -639,10 +679,7 @@ void hgl_prepare_attrs(const struct hgl_raster_state *st, const struct hgl_rvert
             p->flat_rgba[c] = hgl_unorm8(provoking->attr[co + c]);
         }
     if (st->sampler) {
-        /* (then the sum of the edge functions is det / w throughout, and
-         * Q is q times it) */
-        p->tex_affine = v0->clip[3] == v1->clip[3] && v1->clip[3] == v2->clip[3] &&
-                        v0->attr[7] == v1->attr[7] && v1->attr[7] == v2->attr[7];
+        p->tex_affine = tex_affine3(v0, v1, v2);
         if (tq) {
             for (int k = 0; k < 3; k++) {
                 p->S[k] = tq->S[k][lane];
@@ -914,6 +951,18 @@ void hgl_raster_plan(struct hgl_raster_plan *pl, const struct hgl_raster_state *
                                      st->depth_write};
 }
 
+/* The float texture stage (fa) over the pixels of small box b that passed
+ * the tiny stage (pass), the texture planes' constant terms S2, T2 and Q2,
+ * the rows' edge terms b's. */
+static void tiny_texture(const struct hgl_raster_plan *pl, const struct hgl_tiny_args *b, const unsigned *pass,
+                         struct hgl_ftex_args *fa, double S2, double T2, double Q2)
+{
+    const struct hgl_ftex_box tb = {b->x0, b->y0, b->w, b->h, pass, S2, T2, Q2,
+                                    {hgl_tiny_e(b, 0, 1), hgl_tiny_e(b, 1, 1), hgl_tiny_e(b, 2, 1)},
+                                    {hgl_tiny_e(b, 0, 2), hgl_tiny_e(b, 1, 2), hgl_tiny_e(b, 2, 2)}};
+    pl->k->ftex_box(fa, &tb, pl->fb->color, (size_t)pl->fb->width, pl->queue);
+}
+
 /* hgl_raster_planned's part r (not empty) of a small triangle through the
  * tiny stage (and the texture stage after it): false, nothing drawn, when
  * a pixel's coverage is in doubt. */
@@ -951,10 +1000,7 @@ static bool raster_tiny(const struct hgl_raster_plan *pl, const struct hgl_prepa
         return false;
     struct hgl_ftex_args fa;
     ftex_args(pl->st, p, p->smooth, &fa);
-    const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, p->S[2], p->T[2], p->Q[2],
-                                    {tri->e[0][1], tri->e[1][1], tri->e[2][1]},
-                                    {tri->e[0][2], tri->e[1][2], tri->e[2][2]}};
-    pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
+    tiny_texture(pl, &b, pass, &fa, p->S[2], p->T[2], p->Q[2]);
     return true;
 }
 
@@ -970,9 +1016,8 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     r = rect_meet(r, (struct hgl_rect){q->x0[lane], q->y0[lane], q->x1[lane], q->y1[lane]});
     if (r.x0 >= r.x1 || r.y0 >= r.y1 || r.x1 - r.x0 > HGL_TINY_W || r.y1 - r.y0 > HGL_TINY_H)
         return HGL_QUAD_SETUP;
-    /* hgl_setup_quad's facing */
-    const bool front = (q->det[lane] > 0.0) == st->front_is_ccw;
-    if (((st->cull & HGL_CULL_FRONT) && front) || ((st->cull & HGL_CULL_BACK) && !front))
+    bool front; /* (hgl_setup_quad's facing) */
+    if (!hgl_facing_kept(st, q->det[lane], &front))
         return HGL_QUAD_CULLED;
     struct hgl_framebuffer *fb = pl->fb;
     const unsigned touch = fb->pend_any ? pl->touch : 0u;
@@ -988,41 +1033,13 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     const size_t stride = (size_t)fb->width;
     if (!pl->k->tiny(&b, &pl->da, fb->depth, NULL, NULL, stride, pass))
         return HGL_QUAD_SETUP; /* (nothing written: the rows decide) */
-    /* hgl_prepare_attrs's colors and texture planes, as ftex_args has them */
+    /* hgl_prepare_attrs's colors and texture planes, as ftex_args has them
+     * (three equal colors: the first, as the flat path takes it) */
     const int co = st->two_sided && !front ? 8 : 0;
     const float *c[3] = {vs[0]->attr + co, vs[1]->attr + co, vs[2]->attr + co};
+    const bool smooth = !st->flat && !colors_equal3(c[0], c[1], c[2]);
     struct hgl_ftex_args fa;
-#if defined(__SSE2__)
-    /* (the same: the colors' bits compared, the differences in float) */
-    const __m128 c0 = _mm_loadu_ps(c[0]), c1 = _mm_loadu_ps(c[1]), c2 = _mm_loadu_ps(c[2]);
-    const __m128i i0 = _mm_castps_si128(c0);
-    const bool smooth = !st->flat && _mm_movemask_epi8(_mm_and_si128(_mm_cmpeq_epi32(i0, _mm_castps_si128(c1)),
-                                                                      _mm_cmpeq_epi32(i0, _mm_castps_si128(c2)))) !=
-                                         0xffff;
-    if (smooth) {
-        _mm_storeu_ps(fa.c0, c0);
-        _mm_storeu_ps(fa.d1, _mm_sub_ps(c1, c0));
-        _mm_storeu_ps(fa.d2, _mm_sub_ps(c2, c0));
-    } else {
-        /* (three equal colors: the first, as the flat path takes it) */
-        _mm_storeu_ps(fa.c0, st->flat ? _mm_loadu_ps(vs[3]->attr + co) : c0);
-        _mm_storeu_ps(fa.d1, _mm_setzero_ps());
-        _mm_storeu_ps(fa.d2, _mm_setzero_ps());
-    }
-#else
-    bool smooth = !st->flat;
-    const struct hgl_rvertex *provoking = vs[3];
-    if (smooth && memcmp(c[0], c[1], 4 * sizeof c[0][0]) == 0 && memcmp(c[0], c[2], 4 * sizeof c[0][0]) == 0) {
-        smooth = false;
-        provoking = vs[0];
-    }
-    for (int k = 0; k < 4; k++) {
-        const float a0 = smooth ? c[0][k] : provoking->attr[co + k];
-        fa.c0[k] = a0;
-        fa.d1[k] = smooth ? c[1][k] - a0 : 0.0f;
-        fa.d2[k] = smooth ? c[2][k] - a0 : 0.0f;
-    }
-#endif
+    ftex_colors(&fa, smooth, c[0], c[1], c[2], st->flat ? vs[3]->attr + co : c[0]);
     fa.sm = st->sampler;
     fa.S[0] = tq->S[0][lane];
     fa.S[1] = tq->S[1][lane];
@@ -1032,12 +1049,11 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
     fa.Q[1] = tq->Q[1][lane];
     fa.smooth = smooth;
     fa.replace = st->texenv == HGL_ENV_REPLACE;
-    fa.affine = vs[0]->clip[3] == vs[1]->clip[3] && vs[1]->clip[3] == vs[2]->clip[3] &&
-                vs[0]->attr[7] == vs[1]->attr[7] && vs[1]->attr[7] == vs[2]->attr[7];
+    fa.affine = tex_affine3(vs[0], vs[1], vs[2]);
     fa.qa = tq->Q[2][lane];
-    fa.ea = (q->es[0][2][lane] + q->es[1][2][lane]) + q->es[2][2][lane];
+    fa.ea = (hgl_tiny_e(&b, 0, 2) + hgl_tiny_e(&b, 1, 2)) + hgl_tiny_e(&b, 2, 2);
     for (int k = 0; k < 3; k++)
-        fa.a[k] = q->es[k][0][lane];
+        fa.a[k] = hgl_tiny_e(&b, k, 0);
     fa.pre = fa.affine;
     if (fa.pre) {
         fa.vq = tq->vq[lane];
@@ -1046,10 +1062,7 @@ enum hgl_quad_draw hgl_raster_quad(const struct hgl_raster_plan *pl, const struc
             fa.pv[k] = tq->pv[k][lane];
         fa.plam = tq->lam[lane];
     }
-    const struct hgl_ftex_box tb = {r.x0, r.y0, b.w, b.h, pass, tq->S[2][lane], tq->T[2][lane], tq->Q[2][lane],
-                                    {q->es[0][1][lane], q->es[1][1][lane], q->es[2][1][lane]},
-                                    {q->es[0][2][lane], q->es[1][2][lane], q->es[2][2][lane]}};
-    pl->k->ftex_box(&fa, &tb, fb->color, stride, pl->queue);
+    tiny_texture(pl, &b, pass, &fa, tq->S[2][lane], tq->T[2][lane], tq->Q[2][lane]);
     return HGL_QUAD_DRAWN;
 }
 

@@ -368,13 +368,11 @@ static void test_incomplete_primitives(void **state)
     }
 }
 
-static void test_smooth_shading(void **state)
+/* Triangle v in colors c, smooth, against the barycentric combination of
+ * the colors at each pixel centre it covers. */
+static void check_smooth_triangle(const double v[3][2], const uint8_t c[3][4], const char *what)
 {
-    (void)state;
-    glShadeModel(GL_SMOOTH);
     clear_bg();
-    const double v[3][2] = {{3, 5}, {61, 12}, {20, 60}};
-    const uint8_t c[3][4] = {{255, 0, 0, 255}, {0, 255, 0, 128}, {0, 0, 255, 0}};
     glBegin(GL_TRIANGLES);
     for (int i = 0; i < 3; i++) {
         glColor4ubv(c[i]);
@@ -402,15 +400,34 @@ static void test_smooth_shading(void **state)
                 int got = fb[4 * (y * W + x) + ch];
                 /* One unit of slack for the float arithmetic in between. */
                 CHECK_MSG(got >= lo - 1 && got <= hi + 1,
-                          "smooth (%d,%d) channel %d = %d, want [%d, %d]", x, y, ch, got, lo, hi);
+                          "%s: smooth (%d,%d) channel %d = %d, want [%d, %d]", what, x, y, ch, got, lo, hi);
             }
             checked++;
         }
     assert_true(checked > 500);
+}
+
+static void test_smooth_shading(void **state)
+{
+    (void)state;
+    glShadeModel(GL_SMOOTH);
+    const double v[3][2] = {{3, 5}, {61, 12}, {20, 60}};
+    const uint8_t c[3][4] = {{255, 0, 0, 255}, {0, 255, 0, 128}, {0, 0, 255, 0}};
+    check_smooth_triangle(v, c, "three colors");
     /* At the vertices' own pixels the color is nearly the vertex color. */
     unsigned char p[4];
     read_pixel(4, 6, p);
     assert_true(p[0] > 230 && p[1] < 25 && p[2] < 25);
+    /* two of the three colors equal, the odd one at each vertex (three
+     * equal colors take the flat path: these must not), and all three */
+    for (int odd = 0; odd < 4; odd++) {
+        uint8_t e[3][4];
+        for (int i = 0; i < 3; i++)
+            memcpy(e[i], i == odd ? c[2] : c[0], sizeof e[i]);
+        char what[32];
+        snprintf(what, sizeof what, odd < 3 ? "odd color at vertex %d" : "three equal colors", odd);
+        check_smooth_triangle(v, (const uint8_t(*)[4])e, what);
+    }
 }
 
 /* ---- vertex arrays versus immediate mode ---------------------------------- */
